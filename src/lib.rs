@@ -1,0 +1,13 @@
+//! hullfit: ship hull offsets to fitted B-spline sections, lofted meshes, hydrostatics and
+//! drawings.
+//!
+//! The library holds all the logic; the `hullfit` binary is a thin CLI/TUI layer over it.
+//! Module map: [`spline`] (curves and the section fit), [`hull`] (the hull model and its file
+//! formats) and [`cli`] (the command line).
+
+// `!(x > 0.0)` is how this crate says "not positive, or NaN": keep it readable.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod cli;
+pub mod hull;
+pub mod spline;

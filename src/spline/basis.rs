@@ -1,0 +1,207 @@
+//! B-spline basis functions by the Cox–de Boor recursion, span-local and allocation-free
+//! (The NURBS Book, algorithms A2.1–A2.3).
+
+/// The highest degree supported. Fixed-size scratch arrays hold `MAX_DEGREE + 1` values.
+pub const MAX_DEGREE: usize = 7;
+
+/// Basis values of one span: entry r is N_{span−p+r}.
+pub type SpanBasis = [f64; MAX_DEGREE + 1];
+
+/// The knot span index i with U_i ≤ u < U_{i+1}, restricted to [p, n] so that the end of the
+/// domain belongs to the last span (A2.1). `n` is the index of the last control point.
+pub fn find_span(n: usize, p: usize, u: f64, knots: &[f64]) -> usize {
+    if u >= knots[n + 1] {
+        return n;
+    }
+    if u <= knots[p] {
+        return p;
+    }
+    // Binary search for the last knot ≤ u in [p, n+1).
+    let (mut low, mut high) = (p, n + 1);
+    while high - low > 1 {
+        let mid = (low + high) / 2;
+        if u < knots[mid] {
+            high = mid;
+        } else {
+            low = mid;
+        }
+    }
+    low
+}
+
+/// The p + 1 non-zero basis functions N_{span−p..=span}(u) (A2.2).
+pub fn basis_funs(span: usize, u: f64, p: usize, knots: &[f64]) -> SpanBasis {
+    let mut out = [0.0; MAX_DEGREE + 1];
+    let mut left = [0.0; MAX_DEGREE + 1];
+    let mut right = [0.0; MAX_DEGREE + 1];
+    out[0] = 1.0;
+    for j in 1..=p {
+        left[j] = u - knots[span + 1 - j];
+        right[j] = knots[span + j] - u;
+        let mut saved = 0.0;
+        for r in 0..j {
+            let denom = right[r + 1] + left[j - r];
+            let temp = if denom != 0.0 { out[r] / denom } else { 0.0 };
+            out[r] = saved + right[r + 1] * temp;
+            saved = left[j - r] * temp;
+        }
+        out[j] = saved;
+    }
+    out
+}
+
+/// The non-zero basis functions and their first `nd` derivatives (nd ≤ 2) at u (A2.3).
+/// Row k holds the k-th derivatives of N_{span−p..=span}.
+pub fn ders_basis_funs(span: usize, u: f64, p: usize, nd: usize, knots: &[f64]) -> [SpanBasis; 3] {
+    const M: usize = MAX_DEGREE + 1;
+    let nd = nd.min(2);
+    let mut ndu = [[0.0; M]; M];
+    let mut left = [0.0; M];
+    let mut right = [0.0; M];
+    ndu[0][0] = 1.0;
+    for j in 1..=p {
+        left[j] = u - knots[span + 1 - j];
+        right[j] = knots[span + j] - u;
+        let mut saved = 0.0;
+        for r in 0..j {
+            // Lower triangle: knot differences; upper triangle: basis values.
+            ndu[j][r] = right[r + 1] + left[j - r];
+            let temp = if ndu[j][r] != 0.0 {
+                ndu[r][j - 1] / ndu[j][r]
+            } else {
+                0.0
+            };
+            ndu[r][j] = saved + right[r + 1] * temp;
+            saved = left[j - r] * temp;
+        }
+        ndu[j][j] = saved;
+    }
+    let mut ders = [[0.0; M]; 3];
+    for j in 0..=p {
+        ders[0][j] = ndu[j][p];
+    }
+    let mut a = [[0.0; M]; 2];
+    for r in 0..=p {
+        let (mut s1, mut s2) = (0usize, 1usize);
+        a[0][0] = 1.0;
+        for k in 1..=nd.min(p) {
+            let mut d = 0.0;
+            let rk = r as isize - k as isize;
+            let pk = p - k;
+            if r >= k {
+                let rku = rk as usize;
+                let denom = ndu[pk + 1][rku];
+                a[s2][0] = if denom != 0.0 { a[s1][0] / denom } else { 0.0 };
+                d = a[s2][0] * ndu[rku][pk];
+            }
+            let j1 = if rk >= -1 { 1 } else { (-rk) as usize };
+            let j2 = if r as isize - 1 <= pk as isize {
+                k - 1
+            } else {
+                p - r
+            };
+            for j in j1..=j2 {
+                let idx = (rk + j as isize) as usize;
+                let denom = ndu[pk + 1][idx];
+                a[s2][j] = if denom != 0.0 {
+                    (a[s1][j] - a[s1][j - 1]) / denom
+                } else {
+                    0.0
+                };
+                d += a[s2][j] * ndu[idx][pk];
+            }
+            if r <= pk {
+                let denom = ndu[pk + 1][r];
+                a[s2][k] = if denom != 0.0 {
+                    -a[s1][k - 1] / denom
+                } else {
+                    0.0
+                };
+                d += a[s2][k] * ndu[r][pk];
+            }
+            ders[k][r] = d;
+            std::mem::swap(&mut s1, &mut s2);
+        }
+    }
+    let mut factor = p as f64;
+    for (k, row) in ders.iter_mut().enumerate().skip(1).take(nd) {
+        for v in row.iter_mut().take(p + 1) {
+            *v *= factor;
+        }
+        factor *= (p - k.min(p)) as f64;
+    }
+    ders
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn uniform_knots(n: usize, p: usize) -> Vec<f64> {
+        (0..=n + p + 1)
+            .map(|i| (i as f64 - p as f64) / (n - p + 1) as f64)
+            .collect()
+    }
+
+    #[test]
+    fn partition_of_unity_and_non_negativity() {
+        for p in 1..=MAX_DEGREE {
+            let n = p + 5;
+            let knots = uniform_knots(n, p);
+            for k in 0..=200 {
+                let u = k as f64 / 200.0;
+                let span = find_span(n, p, u, &knots);
+                let b = basis_funs(span, u, p, &knots);
+                let sum: f64 = b[..=p].iter().sum();
+                assert!((sum - 1.0).abs() < 1e-14, "p = {p}, u = {u}: Σ N = {sum}");
+                assert!(
+                    b[..=p].iter().all(|&v| v >= -1e-15),
+                    "p = {p}, u = {u}: negative basis {b:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn derivatives_match_finite_differences() {
+        for p in 1..=MAX_DEGREE {
+            let n = p + 4;
+            let knots = uniform_knots(n, p);
+            for k in 1..40 {
+                let u = k as f64 / 40.0 + 0.003;
+                let span = find_span(n, p, u, &knots);
+                let h = 1e-6;
+                let d = ders_basis_funs(span, u, p, 2, &knots);
+                let lo = basis_funs(span, u - h, p, &knots);
+                let hi = basis_funs(span, u + h, p, &knots);
+                let mid = basis_funs(span, u, p, &knots);
+                for r in 0..=p {
+                    assert!((d[0][r] - mid[r]).abs() < 1e-14);
+                    let fd1 = (hi[r] - lo[r]) / (2.0 * h);
+                    assert!(
+                        (d[1][r] - fd1).abs() < 1e-5 * (1.0 + fd1.abs()),
+                        "p = {p}, u = {u}, r = {r}: N' = {} vs FD {fd1}",
+                        d[1][r]
+                    );
+                    if p >= 2 {
+                        let fd2 = (hi[r] - 2.0 * mid[r] + lo[r]) / (h * h);
+                        assert!(
+                            (d[2][r] - fd2).abs() < 1e-2 * (1.0 + fd2.abs()),
+                            "p = {p}, u = {u}, r = {r}: N'' = {} vs FD {fd2}",
+                            d[2][r]
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn span_of_domain_ends() {
+        let knots = uniform_knots(6, 3);
+        assert_eq!(find_span(6, 3, 0.0, &knots), 3);
+        assert_eq!(find_span(6, 3, 1.0, &knots), 6);
+        assert_eq!(find_span(6, 3, 2.0, &knots), 6);
+        assert_eq!(find_span(6, 3, -1.0, &knots), 3);
+    }
+}

@@ -1,0 +1,733 @@
+//! Planar B-spline curves in (y, z), with exact integrals and the queries the hull modules need.
+//!
+//! A [`BSpline`] keeps its knots and control points, and also its Bézier segments (one per
+//! non-empty knot span of the domain). Evaluation, integrals and root finding run on the
+//! segments, which makes them span-local, allocation-free and exact for polynomials.
+
+use super::SplineError;
+use super::basis::{self, MAX_DEGREE};
+use super::gauss;
+
+/// A point or vector in the (y, z) plane.
+pub type Vec2 = [f64; 2];
+
+const M: usize = MAX_DEGREE + 1;
+
+/// One polynomial piece of a curve, in the local parameter t ∈ [0, 1] over [u0, u1].
+#[derive(Debug, Clone, Copy)]
+pub struct Segment {
+    /// Start of the knot span.
+    pub u0: f64,
+    /// End of the knot span.
+    pub u1: f64,
+    /// Bézier control points (p + 1 of them are used).
+    pub bezier: [Vec2; M],
+    /// Power-basis coefficients a_k of C(t) = Σ a_k t^k, for fast evaluation.
+    power: [Vec2; M],
+}
+
+impl Segment {
+    fn new(u0: f64, u1: f64, bezier: [Vec2; M], p: usize) -> Segment {
+        let mut power = [[0.0; 2]; M];
+        for (k, pk) in power.iter_mut().enumerate().take(p + 1) {
+            // a_k = C(p,k) Σ_i (−1)^{k−i} C(k,i) b_i
+            let mut acc = [0.0; 2];
+            for (i, b) in bezier.iter().enumerate().take(k + 1) {
+                let sign = if (k - i) % 2 == 0 { 1.0 } else { -1.0 };
+                let c = sign * binomial(k, i);
+                acc[0] += c * b[0];
+                acc[1] += c * b[1];
+            }
+            let c = binomial(p, k);
+            *pk = [c * acc[0], c * acc[1]];
+        }
+        Segment {
+            u0,
+            u1,
+            bezier,
+            power,
+        }
+    }
+
+    /// The point and its first two derivatives with respect to the local t.
+    #[inline]
+    pub fn derivs_local(&self, p: usize, t: f64) -> [Vec2; 3] {
+        let a = &self.power;
+        let mut c = a[p];
+        let mut d1 = [0.0; 2];
+        let mut d2 = [0.0; 2];
+        for k in (0..p).rev() {
+            for i in 0..2 {
+                d2[i] = d2[i] * t + 2.0 * d1[i];
+                d1[i] = d1[i] * t + c[i];
+                c[i] = c[i] * t + a[k][i];
+            }
+        }
+        [c, d1, d2]
+    }
+
+    /// The point at local t.
+    #[inline]
+    pub fn point_local(&self, p: usize, t: f64) -> Vec2 {
+        let a = &self.power;
+        let mut c = a[p];
+        for k in (0..p).rev() {
+            c[0] = c[0] * t + a[k][0];
+            c[1] = c[1] * t + a[k][1];
+        }
+        c
+    }
+
+    /// The first derivative with respect to the local t.
+    #[inline]
+    pub fn tangent_local(&self, p: usize, t: f64) -> Vec2 {
+        let a = &self.power;
+        if p == 0 {
+            return [0.0; 2];
+        }
+        let pf = p as f64;
+        let mut d = [pf * a[p][0], pf * a[p][1]];
+        for k in (1..p).rev() {
+            let kf = k as f64;
+            d[0] = d[0] * t + kf * a[k][0];
+            d[1] = d[1] * t + kf * a[k][1];
+        }
+        d
+    }
+
+    /// Speed ‖dC/dt‖ at local t.
+    #[inline]
+    pub fn speed_local(&self, p: usize, t: f64) -> f64 {
+        let d = self.tangent_local(p, t);
+        d[0].hypot(d[1])
+    }
+
+    /// Arc length over local [t0, t1], adaptive Gauss–Legendre to `abs_tol`.
+    pub fn length_between(&self, p: usize, t0: f64, t1: f64, abs_tol: f64) -> f64 {
+        gauss::integrate_adaptive(t0, t1, abs_tol, 12, &mut |t| self.speed_local(p, t))
+    }
+
+    /// ∫ y dz over local [t0, t1] (exact: the integrand has degree 2p − 1).
+    pub fn area_between(&self, p: usize, t0: f64, t1: f64) -> f64 {
+        gauss::integrate(gauss::nodes_for_degree(2 * p), t0, t1, |t| {
+            let c = self.point_local(p, t);
+            c[0] * self.tangent_local(p, t)[1]
+        })
+    }
+
+    /// ∫ y z dz over local [t0, t1] (exact: degree 3p − 1). It is the first moment of the
+    /// section area about the baseline.
+    pub fn moment_z_between(&self, p: usize, t0: f64, t1: f64) -> f64 {
+        gauss::integrate(gauss::nodes_for_degree(3 * p), t0, t1, |t| {
+            let c = self.point_local(p, t);
+            c[0] * c[1] * self.tangent_local(p, t)[1]
+        })
+    }
+
+    /// Every local t in [0, 1] where coordinate `axis` (0 = y, 1 = z) equals `level`, ascending.
+    /// Roots are isolated by Bézier subdivision (variation diminishing) and polished by
+    /// safeguarded Newton, so none is missed and none is reported twice.
+    pub fn roots(&self, p: usize, axis: usize, level: f64, out: &mut Vec<f64>) {
+        let mut coef = [0.0; M];
+        for (c, b) in coef.iter_mut().zip(&self.bezier).take(p + 1) {
+            *c = b[axis] - level;
+        }
+        let scale = coef[..=p]
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v.abs()))
+            .max(level.abs());
+        let tol = 1e-14 * scale.max(f64::MIN_POSITIVE);
+        let start = out.len();
+        isolate(self, p, axis, level, coef, 0.0, 1.0, tol, 0, out);
+        out[start..].sort_by(f64::total_cmp);
+        dedup_close(out, start, 1e-12);
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn isolate(
+    seg: &Segment,
+    p: usize,
+    axis: usize,
+    level: f64,
+    coef: [f64; M],
+    a: f64,
+    b: f64,
+    tol: f64,
+    depth: u32,
+    out: &mut Vec<f64>,
+) {
+    let c = &coef[..=p];
+    let sign = |v: f64| {
+        if v > tol {
+            1
+        } else if v < -tol {
+            -1
+        } else {
+            0
+        }
+    };
+    if c.iter().all(|&v| sign(v) == 1) || c.iter().all(|&v| sign(v) == -1) {
+        return;
+    }
+    if c.iter().all(|&v| sign(v) == 0) {
+        // The whole piece lies on the level (a horizontal run at the waterline): its ends.
+        out.push(a);
+        out.push(b);
+        return;
+    }
+    let (s0, sp) = (sign(c[0]), sign(c[p]));
+    if s0 == 0 {
+        out.push(a);
+    }
+    if sp == 0 {
+        out.push(b);
+    }
+    // Sign variations of the non-zero coefficients bound the number of interior roots.
+    let mut variations = 0;
+    let mut last = 0;
+    for &v in c {
+        let s = sign(v);
+        if s != 0 {
+            if last != 0 && s != last {
+                variations += 1;
+            }
+            last = s;
+        }
+    }
+    if variations == 0 {
+        return;
+    }
+    let f = |t: f64| seg.point_local(p, t)[axis] - level;
+    if variations == 1 && s0 != 0 && sp != 0 {
+        out.push(polish(&f, &|t| seg.tangent_local(p, t)[axis], a, b));
+        return;
+    }
+    if depth > 52 {
+        // Converged on a touching or multiple root.
+        let mid = 0.5 * (a + b);
+        if f(mid).abs() <= 1e3 * tol {
+            out.push(mid);
+        }
+        return;
+    }
+    // de Casteljau split at the middle.
+    let mut left = [0.0; M];
+    let mut right = [0.0; M];
+    let mut work = coef;
+    for r in 0..=p {
+        left[r] = work[0];
+        right[p - r] = work[p - r];
+        for j in 0..p - r {
+            work[j] = 0.5 * (work[j] + work[j + 1]);
+        }
+    }
+    let mid = 0.5 * (a + b);
+    isolate(seg, p, axis, level, left, a, mid, tol, depth + 1, out);
+    isolate(seg, p, axis, level, right, mid, b, tol, depth + 1, out);
+}
+
+/// The root of f in [a, b], where f(a) and f(b) have opposite signs: Newton steps kept inside
+/// a shrinking bracket, bisection where Newton would leave it.
+fn polish(f: &impl Fn(f64) -> f64, df: &impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+    let (mut lo, mut hi) = (a, b);
+    let flo = f(lo);
+    let mut t = 0.5 * (lo + hi);
+    for _ in 0..100 {
+        let v = f(t);
+        if v == 0.0 {
+            return t;
+        }
+        if (v < 0.0) == (flo < 0.0) {
+            lo = t;
+        } else {
+            hi = t;
+        }
+        let d = df(t);
+        let newton = t - v / d;
+        let next = if d != 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - t).abs() <= 1e-16 || hi - lo <= 4.0 * f64::EPSILON {
+            return next;
+        }
+        t = next;
+    }
+    t
+}
+
+fn dedup_close(out: &mut Vec<f64>, start: usize, eps: f64) {
+    let mut w = start;
+    for r in start..out.len() {
+        if w > start && (out[r] - out[w - 1]).abs() <= eps {
+            continue;
+        }
+        out[w] = out[r];
+        w += 1;
+    }
+    out.truncate(w);
+}
+
+fn binomial(n: usize, k: usize) -> f64 {
+    let mut r = 1.0;
+    for i in 0..k {
+        r = r * (n - i) as f64 / (i + 1) as f64;
+    }
+    r
+}
+
+/// A non-rational B-spline curve of degree p with n + 1 control points in the (y, z) plane.
+/// Its domain is [U_p, U_{n+1}].
+#[derive(Debug, Clone)]
+pub struct BSpline {
+    degree: usize,
+    knots: Vec<f64>,
+    control: Vec<Vec2>,
+    segments: Vec<Segment>,
+}
+
+impl PartialEq for BSpline {
+    fn eq(&self, other: &Self) -> bool {
+        self.degree == other.degree && self.knots == other.knots && self.control == other.control
+    }
+}
+
+impl BSpline {
+    /// A curve from its parts. The knot vector must have n + p + 2 non-decreasing finite
+    /// entries, the domain must not be empty, and 1 ≤ p ≤ 7 with p < number of control points.
+    pub fn new(degree: usize, knots: Vec<f64>, control: Vec<Vec2>) -> Result<BSpline, SplineError> {
+        if degree == 0 || degree > MAX_DEGREE {
+            return Err(SplineError::Degree { degree });
+        }
+        if control.len() < degree + 1 {
+            return Err(SplineError::TooFewControlPoints {
+                count: control.len(),
+                degree,
+            });
+        }
+        if knots.len() != control.len() + degree + 1 {
+            return Err(SplineError::KnotCount {
+                expected: control.len() + degree + 1,
+                found: knots.len(),
+            });
+        }
+        if knots.iter().any(|k| !k.is_finite()) || control.iter().flatten().any(|c| !c.is_finite())
+        {
+            return Err(SplineError::NonFinite);
+        }
+        if knots.windows(2).any(|w| w[1] < w[0]) {
+            return Err(SplineError::KnotsDecrease);
+        }
+        let n = control.len() - 1;
+        if knots[n + 1] <= knots[degree] {
+            return Err(SplineError::EmptyDomain);
+        }
+        let mut curve = BSpline {
+            degree,
+            knots,
+            control,
+            segments: Vec::new(),
+        };
+        curve.segments = curve.extract_segments();
+        Ok(curve)
+    }
+
+    /// The unclamped uniform knot vector U_i = (i − p)/(n − p + 1), whose domain is [0, 1].
+    pub fn uniform_knots(count: usize, degree: usize) -> Vec<f64> {
+        let spans = (count - degree) as f64;
+        (0..count + degree + 1)
+            .map(|i| (i as f64 - degree as f64) / spans)
+            .collect()
+    }
+
+    /// The open uniform (clamped) knot vector on [0, 1].
+    pub fn clamped_knots(count: usize, degree: usize) -> Vec<f64> {
+        let spans = count - degree;
+        let mut k = vec![0.0; degree + 1];
+        k.extend((1..spans).map(|j| j as f64 / spans as f64));
+        k.extend(std::iter::repeat_n(1.0, degree + 1));
+        k
+    }
+
+    /// Degree p.
+    pub fn degree(&self) -> usize {
+        self.degree
+    }
+
+    /// The knot vector (n + p + 2 entries).
+    pub fn knots(&self) -> &[f64] {
+        &self.knots
+    }
+
+    /// The control points P_0..P_n.
+    pub fn control(&self) -> &[Vec2] {
+        &self.control
+    }
+
+    /// The Bézier segments, one per non-empty knot span of the domain, in order.
+    pub fn segments(&self) -> &[Segment] {
+        &self.segments
+    }
+
+    /// The parameter domain [U_p, U_{n+1}].
+    pub fn domain(&self) -> (f64, f64) {
+        let n = self.control.len() - 1;
+        (self.knots[self.degree], self.knots[n + 1])
+    }
+
+    /// The segment containing u (the last one for u at or past the end), and the local t.
+    #[inline]
+    pub fn locate(&self, u: f64) -> (usize, f64) {
+        let segs = &self.segments;
+        let mut lo = 0;
+        let mut hi = segs.len();
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if u < segs[mid].u0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        let s = &segs[lo];
+        (lo, (u - s.u0) / (s.u1 - s.u0))
+    }
+
+    /// C(u).
+    pub fn point(&self, u: f64) -> Vec2 {
+        let (i, t) = self.locate(u);
+        self.segments[i].point_local(self.degree, t)
+    }
+
+    /// C(u), C'(u) and C''(u), derivatives with respect to u.
+    pub fn derivs(&self, u: f64) -> [Vec2; 3] {
+        let (i, t) = self.locate(u);
+        let s = &self.segments[i];
+        let [c, d1, d2] = s.derivs_local(self.degree, t);
+        let h = 1.0 / (s.u1 - s.u0);
+        [c, [d1[0] * h, d1[1] * h], [d2[0] * h * h, d2[1] * h * h]]
+    }
+
+    /// C(u) by de Boor's algorithm on the knots and control points directly (the reference
+    /// evaluator that the segment form is tested against).
+    pub fn point_de_boor(&self, u: f64) -> Vec2 {
+        let p = self.degree;
+        let n = self.control.len() - 1;
+        let span = basis::find_span(n, p, u, &self.knots);
+        let b = basis::basis_funs(span, u, p, &self.knots);
+        let mut c = [0.0; 2];
+        for (br, cp) in b.iter().zip(&self.control[span - p..=span]) {
+            c[0] += br * cp[0];
+            c[1] += br * cp[1];
+        }
+        c
+    }
+
+    /// Curvature κ(u), signed: positive when the curve turns towards +left (counter-clockwise).
+    pub fn curvature(&self, u: f64) -> f64 {
+        let [_, d1, d2] = self.derivs(u);
+        let cross = d1[0] * d2[1] - d1[1] * d2[0];
+        let speed = d1[0].hypot(d1[1]);
+        if speed == 0.0 {
+            return 0.0;
+        }
+        cross / (speed * speed * speed)
+    }
+
+    /// ∫ y dz along the whole curve (exact to round-off).
+    pub fn area(&self) -> f64 {
+        self.segments
+            .iter()
+            .map(|s| s.area_between(self.degree, 0.0, 1.0))
+            .sum()
+    }
+
+    /// ∫ y z dz along the whole curve (exact to round-off).
+    pub fn moment_z(&self) -> f64 {
+        self.segments
+            .iter()
+            .map(|s| s.moment_z_between(self.degree, 0.0, 1.0))
+            .sum()
+    }
+
+    /// The length of the curve, to `accuracy` (absolute, in the curve's units).
+    pub fn arc_length(&self, accuracy: f64) -> f64 {
+        let per = accuracy / self.segments.len() as f64;
+        self.segments
+            .iter()
+            .map(|s| s.length_between(self.degree, 0.0, 1.0, per))
+            .sum()
+    }
+
+    /// The axis-aligned bounding box (min, max) of the curve itself (not of its control
+    /// polygon): end points plus every interior extremum of y and z.
+    pub fn bounding_box(&self) -> (Vec2, Vec2) {
+        let p = self.degree;
+        let first = self.point(self.domain().0);
+        let mut lo = first;
+        let mut hi = first;
+        let mut include = |c: Vec2| {
+            for a in 0..2 {
+                lo[a] = lo[a].min(c[a]);
+                hi[a] = hi[a].max(c[a]);
+            }
+        };
+        let mut roots = Vec::new();
+        for s in &self.segments {
+            include(s.point_local(p, 1.0));
+            if p < 2 {
+                continue;
+            }
+            // Extrema of a coordinate are roots of its derivative, itself a Bézier curve.
+            let mut hodograph = [[0.0; 2]; M];
+            for (i, h) in hodograph.iter_mut().enumerate().take(p) {
+                let (b0, b1) = (s.bezier[i], s.bezier[i + 1]);
+                *h = [p as f64 * (b1[0] - b0[0]), p as f64 * (b1[1] - b0[1])];
+            }
+            let d = Segment::new(s.u0, s.u1, hodograph, p - 1);
+            for axis in 0..2 {
+                roots.clear();
+                d.roots(p - 1, axis, 0.0, &mut roots);
+                for &t in &roots {
+                    include(s.point_local(p, t));
+                }
+            }
+        }
+        (lo, hi)
+    }
+
+    /// The polar form (blossom) of the polynomial piece on knot span `span`, evaluated at
+    /// `args` (p values): de Boor's algorithm with a different parameter on each level.
+    fn blossom(&self, span: usize, args: &[f64]) -> Vec2 {
+        let p = self.degree;
+        let k = &self.knots;
+        let mut d = [[0.0; 2]; M];
+        d[..=p].copy_from_slice(&self.control[span - p..=span]);
+        for (r, &t) in args.iter().enumerate().take(p) {
+            let r = r + 1;
+            for j in (r..=p).rev() {
+                let lo = k[span - p + j];
+                let hi = k[span + 1 + j - r];
+                let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
+                d[j] = [
+                    (1.0 - a) * d[j - 1][0] + a * d[j][0],
+                    (1.0 - a) * d[j - 1][1] + a * d[j][1],
+                ];
+            }
+        }
+        d[p]
+    }
+
+    fn extract_segments(&self) -> Vec<Segment> {
+        let p = self.degree;
+        let n = self.control.len() - 1;
+        let mut out = Vec::with_capacity(n + 1 - p);
+        let mut args = [0.0; MAX_DEGREE];
+        for span in p..=n {
+            let (u0, u1) = (self.knots[span], self.knots[span + 1]);
+            if u1 <= u0 {
+                continue;
+            }
+            let mut bez = [[0.0; 2]; M];
+            for (i, b) in bez.iter_mut().enumerate().take(p + 1) {
+                // Bézier point i = blossom(u0^(p−i), u1^i).
+                for (j, a) in args.iter_mut().enumerate().take(p) {
+                    *a = if j < p - i { u0 } else { u1 };
+                }
+                *b = self.blossom(span, &args[..p]);
+            }
+            out.push(Segment::new(u0, u1, bez, p));
+        }
+        out
+    }
+
+    /// The same curve over its domain with a clamped knot vector (end knots of multiplicity
+    /// p + 1), computed exactly by knot insertion (blossoming). Interior knots are unchanged;
+    /// the first and last control points become the curve's end points. This is the form that
+    /// DXF SPLINE entities and most CAD programs expect.
+    pub fn to_clamped(&self) -> BSpline {
+        let p = self.degree;
+        let n = self.control.len() - 1;
+        let (a, b) = self.domain();
+        let mut knots = vec![a; p + 1];
+        knots.extend(self.knots[p + 1..=n].iter().copied());
+        knots.extend(std::iter::repeat_n(b, p + 1));
+        let count = knots.len() - p - 1;
+        let mut control = Vec::with_capacity(count);
+        for i in 0..count {
+            let args: Vec<f64> = knots[i + 1..=i + p].to_vec();
+            // Any non-empty old span inside [V_i, V_{i+p+1}] carries this piece of the curve.
+            let mut span = p;
+            for j in i..=i + p {
+                if knots[j + 1] > knots[j] {
+                    span = basis::find_span(n, p, 0.5 * (knots[j] + knots[j + 1]), &self.knots);
+                    break;
+                }
+            }
+            control.push(self.blossom(span, &args));
+        }
+        BSpline::new(p, knots, control).expect("clamping keeps a valid curve")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample_curve(p: usize, knots_clamped: bool) -> BSpline {
+        let ctrl: Vec<Vec2> = (0..8)
+            .map(|i| {
+                let t = i as f64;
+                [t.sin() * 3.0 + t, (0.7 * t).cos() * 2.0 + 0.5 * t]
+            })
+            .collect();
+        let knots = if knots_clamped {
+            BSpline::clamped_knots(ctrl.len(), p)
+        } else {
+            BSpline::uniform_knots(ctrl.len(), p)
+        };
+        BSpline::new(p, knots, ctrl).unwrap()
+    }
+
+    #[test]
+    fn segment_form_matches_de_boor() {
+        for p in 1..=MAX_DEGREE.min(7) {
+            for clamped in [false, true] {
+                let c = sample_curve(p, clamped);
+                let (a, b) = c.domain();
+                for k in 0..=100 {
+                    let u = a + (b - a) * k as f64 / 100.0;
+                    let s = c.point(u);
+                    let r = c.point_de_boor(u);
+                    let err = (s[0] - r[0]).hypot(s[1] - r[1]);
+                    assert!(
+                        err < 1e-12,
+                        "p = {p}, clamped = {clamped}, u = {u}: {s:?} vs {r:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn derivatives_match_finite_differences() {
+        let c = sample_curve(3, false);
+        for k in 1..50 {
+            let u = k as f64 / 50.0 + 0.001;
+            let h = 1e-6;
+            let [_, d1, d2] = c.derivs(u);
+            let lo = c.point(u - h);
+            let hi = c.point(u + h);
+            let mid = c.point(u);
+            for a in 0..2 {
+                let fd1 = (hi[a] - lo[a]) / (2.0 * h);
+                let fd2 = (hi[a] - 2.0 * mid[a] + lo[a]) / (h * h);
+                assert!(
+                    (d1[a] - fd1).abs() < 1e-6 * (1.0 + fd1.abs()),
+                    "C' {d1:?} vs {fd1}"
+                );
+                assert!(
+                    (d2[a] - fd2).abs() < 1e-2 * (1.0 + fd2.abs()),
+                    "C'' {d2:?} vs {fd2}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn clamping_keeps_the_curve() {
+        for p in 1..=5 {
+            let c = sample_curve(p, false);
+            let k = c.to_clamped();
+            let (a, b) = c.domain();
+            assert_eq!(k.domain(), (a, b));
+            let start = k.control()[0];
+            let s = c.point(a);
+            assert!((start[0] - s[0]).abs() < 1e-12 && (start[1] - s[1]).abs() < 1e-12);
+            for i in 0..=60 {
+                let u = a + (b - a) * i as f64 / 60.0;
+                let (x, y) = (c.point(u), k.point_de_boor(u));
+                assert!(
+                    (x[0] - y[0]).hypot(x[1] - y[1]) < 1e-12,
+                    "p = {p}, u = {u}: {x:?} vs {y:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn area_of_a_straight_line_and_polynomial_closed_form() {
+        // Straight line from (0,0) to (2,4): ∫ y dz = ∫_0^1 2t · 4 dt = 4.
+        let line = BSpline::new(1, vec![0.0, 0.0, 1.0, 1.0], vec![[0.0, 0.0], [2.0, 4.0]]).unwrap();
+        assert!((line.area() - 4.0).abs() < 1e-15, "area = {}", line.area());
+        assert!((line.arc_length(1e-14) - 20f64.sqrt()).abs() < 1e-14);
+        // A Bézier cubic: compare GL with the exact power-basis integral.
+        let c = BSpline::new(
+            3,
+            BSpline::clamped_knots(4, 3),
+            vec![[0.0, 0.0], [3.0, 0.5], [4.0, 2.0], [4.5, 5.0]],
+        )
+        .unwrap();
+        let s = &c.segments()[0];
+        let mut exact = 0.0;
+        for i in 0..=3 {
+            for k in 1..=3 {
+                exact += s.power[i][0] * s.power[k][1] * k as f64 / (i + k) as f64;
+            }
+        }
+        assert!((c.area() - exact).abs() < 1e-14, "{} vs {exact}", c.area());
+    }
+
+    #[test]
+    fn roots_find_every_crossing() {
+        // z oscillates: a wavy curve crossing z = 1 several times.
+        let ctrl: Vec<Vec2> = (0..12)
+            .map(|i| [i as f64, if i % 2 == 0 { 0.0 } else { 2.0 }])
+            .collect();
+        let c = BSpline::new(3, BSpline::clamped_knots(12, 3), ctrl).unwrap();
+        let mut all = Vec::new();
+        for s in c.segments() {
+            let mut r = Vec::new();
+            s.roots(3, 1, 1.0, &mut r);
+            for t in r {
+                let z = s.point_local(3, t)[1];
+                assert!((z - 1.0).abs() < 1e-12, "z = {z}");
+                all.push(s.u0 + t * (s.u1 - s.u0));
+            }
+        }
+        all.sort_by(f64::total_cmp);
+        all.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+        // Dense sampling count of sign changes.
+        let mut changes = 0;
+        let mut prev = c.point(0.0)[1] - 1.0;
+        for k in 1..20000 {
+            // Offset samples: several roots sit exactly on knots.
+            let v = c.point((k as f64 + 0.318) / 20000.0)[1] - 1.0;
+            if v * prev < 0.0 {
+                changes += 1;
+            }
+            prev = v;
+        }
+        assert_eq!(all.len(), changes, "roots {all:?}");
+    }
+
+    #[test]
+    fn bounding_box_contains_samples_and_is_tight() {
+        let c = sample_curve(3, false);
+        let (lo, hi) = c.bounding_box();
+        let (mut slo, mut shi) = ([f64::MAX; 2], [f64::MIN; 2]);
+        for k in 0..=20000 {
+            let p = c.point(k as f64 / 20000.0);
+            for a in 0..2 {
+                assert!(p[a] >= lo[a] - 1e-12 && p[a] <= hi[a] + 1e-12);
+                slo[a] = slo[a].min(p[a]);
+                shi[a] = shi[a].max(p[a]);
+            }
+        }
+        for a in 0..2 {
+            assert!((slo[a] - lo[a]).abs() < 1e-6 && (shi[a] - hi[a]).abs() < 1e-6);
+        }
+    }
+}

@@ -1,0 +1,814 @@
+//! The section fit: least squares with a smoothing penalty and exact end constraints, solved
+//! as one KKT system, then refined by closest-point reparameterization; the automatic choice
+//! of the control-point count; knuckles; and hand-set control points.
+//!
+//! For fit points Q_0..Q_m with parameters u_j the control points minimise
+//! J(P) = Σ_j ‖C(u_j) − Q_j‖² + μ Σ_i ‖P_{i−1} − 2P_i + P_{i+1}‖²
+//! subject to C(u_min) = Q_0 and C(u_max) = Q_m. Both terms scale with the square of the
+//! hull's length unit, so μ needs no unit conversion: a hull in mm gives the curve of the same
+//! hull in m, scaled by 1000.
+
+use nalgebra::DMatrix;
+
+use super::FitError;
+use super::basis::{self, MAX_DEGREE};
+use super::curve::{BSpline, Vec2};
+use super::section::Section;
+
+/// How many control points a section fit uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ControlPoints {
+    /// The fewest that meet the tolerance (up to interpolation).
+    #[default]
+    Auto,
+    /// Exactly this many (reduced, with a note, where the points do not allow it).
+    Count(usize),
+}
+
+/// How fit points are given parameter values before the first fit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Parameterization {
+    /// Equal steps, whatever the spacing of the points.
+    Uniform,
+    /// Steps proportional to the chord ‖Q_j − Q_{j−1}‖ (α = 1).
+    Chord,
+    /// Steps proportional to √‖Q_j − Q_{j−1}‖ (α = ½), the default.
+    #[default]
+    Centripetal,
+}
+
+impl Parameterization {
+    /// The hull-file spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Parameterization::Uniform => "uniform",
+            Parameterization::Chord => "chord",
+            Parameterization::Centripetal => "centripetal",
+        }
+    }
+
+    /// Parses the hull-file spelling.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "uniform" => Some(Self::Uniform),
+            "chord" => Some(Self::Chord),
+            "centripetal" => Some(Self::Centripetal),
+            _ => None,
+        }
+    }
+
+    /// The next one in the order uniform → chord → centripetal → uniform (the TUI's `p`).
+    pub fn cycle(self) -> Self {
+        match self {
+            Self::Uniform => Self::Chord,
+            Self::Chord => Self::Centripetal,
+            Self::Centripetal => Self::Uniform,
+        }
+    }
+
+    /// The exponent α of d_j = ‖Q_j − Q_{j−1}‖^α (0 for uniform).
+    pub fn alpha(self) -> f64 {
+        match self {
+            Self::Uniform => 0.0,
+            Self::Chord => 1.0,
+            Self::Centripetal => 0.5,
+        }
+    }
+}
+
+/// The kind of knot vector.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum KnotKind {
+    /// Unclamped uniform knots; the curve's domain is [U_p, U_{n+1}] (the default).
+    #[default]
+    Uniform,
+    /// Open uniform (clamped) knots, whose end points are the end control points.
+    Clamped,
+}
+
+impl KnotKind {
+    /// The hull-file spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            KnotKind::Uniform => "uniform",
+            KnotKind::Clamped => "clamped",
+        }
+    }
+
+    /// Parses the hull-file spelling.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "uniform" => Some(Self::Uniform),
+            "clamped" => Some(Self::Clamped),
+            _ => None,
+        }
+    }
+}
+
+/// Fully resolved fit settings for one station.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FitSettings {
+    /// Degree p of the B-spline (1..=7).
+    pub degree: usize,
+    /// Number of control points, or automatic.
+    pub control_points: ControlPoints,
+    /// Largest point error allowed by `Auto`, relative to the bounding-box diagonal.
+    pub tolerance: f64,
+    /// μ, the weight of the second-difference penalty.
+    pub smoothing: f64,
+    /// Initial parameter values.
+    pub parameterization: Parameterization,
+    /// Knot vector kind.
+    pub knots: KnotKind,
+    /// Most closest-point reparameterization steps.
+    pub reparam_iterations: usize,
+}
+
+impl Default for FitSettings {
+    fn default() -> Self {
+        FitSettings {
+            degree: 3,
+            control_points: ControlPoints::Auto,
+            tolerance: 5e-4,
+            smoothing: 1e-4,
+            parameterization: Parameterization::Centripetal,
+            knots: KnotKind::Uniform,
+            reparam_iterations: 20,
+        }
+    }
+}
+
+/// Relative RMS improvement below which the reparameterization stops.
+pub const REPARAM_MIN_IMPROVEMENT: f64 = 1e-3;
+
+/// Points closer than this fraction of the section's diagonal count as one point.
+const DUPLICATE_RELATIVE: f64 = 1e-12;
+
+/// A fitted (or hand-set) station curve and how well it matches the points.
+#[derive(Debug, Clone)]
+pub struct SectionFit {
+    /// The curve, one piece per knuckle-free run of points.
+    pub section: Section,
+    /// Section parameter of every input point at the end of the fit (closest points).
+    pub params: Vec<f64>,
+    /// ‖C(t_j) − Q_j‖ for every input point.
+    pub errors: Vec<f64>,
+    /// √(Σ errors² / (m + 1)).
+    pub rms: f64,
+    /// The largest error.
+    pub max_error: f64,
+    /// Reparameterization steps taken (the most over the pieces).
+    pub iterations: usize,
+    /// ∫ y dz along the whole curve.
+    pub area: f64,
+    /// The girth length of the curve.
+    pub arc_length: f64,
+    /// The degree asked for (pieces may have a lower one; see `notes`).
+    pub degree: usize,
+    /// True when the curve comes from hand-set control points, not a fit.
+    pub hand_set: bool,
+    /// What the fit adjusted on its own (lowered degree, fewer control points, removed
+    /// duplicate points). Not errors.
+    pub notes: Vec<String>,
+}
+
+/// Relative accuracy of the reported arc length.
+pub const ARC_LENGTH_ACCURACY: f64 = 1e-13;
+
+impl SectionFit {
+    fn from_pieces(
+        pieces: Vec<BSpline>,
+        params: Vec<f64>,
+        errors: Vec<f64>,
+        iterations: usize,
+        degree: usize,
+        hand_set: bool,
+        notes: Vec<String>,
+    ) -> Result<SectionFit, FitError> {
+        let section = Section::new(pieces).map_err(FitError::Control)?;
+        let m1 = errors.len().max(1) as f64;
+        let rms = (errors.iter().map(|e| e * e).sum::<f64>() / m1).sqrt();
+        let max_error = errors.iter().fold(0.0f64, |a, &e| a.max(e));
+        let area = section.area();
+        let rough = section
+            .pieces()
+            .iter()
+            .map(|p| chord_length(p.control()))
+            .sum::<f64>();
+        let arc_length = section.arc_length(ARC_LENGTH_ACCURACY * rough.max(f64::MIN_POSITIVE));
+        Ok(SectionFit {
+            section,
+            params,
+            errors,
+            rms,
+            max_error,
+            iterations,
+            area,
+            arc_length,
+            degree,
+            hand_set,
+            notes,
+        })
+    }
+}
+
+fn chord_length(points: &[Vec2]) -> f64 {
+    points
+        .windows(2)
+        .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+        .sum()
+}
+
+fn dist2(a: Vec2, b: Vec2) -> f64 {
+    let (dy, dz) = (a[0] - b[0], a[1] - b[1]);
+    dy * dy + dz * dz
+}
+
+/// The diagonal of the points' bounding box (0 for a single point).
+pub fn bbox_diagonal(points: &[Vec2]) -> f64 {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    for p in points {
+        for a in 0..2 {
+            lo[a] = lo[a].min(p[a]);
+            hi[a] = hi[a].max(p[a]);
+        }
+    }
+    if points.is_empty() {
+        return 0.0;
+    }
+    (hi[0] - lo[0]).hypot(hi[1] - lo[1])
+}
+
+/// One run of points between knuckles, with duplicates removed.
+struct Run {
+    /// The distinct points of the run.
+    points: Vec<Vec2>,
+    /// For each original index of the run (first..=last), its index in `points`.
+    map: Vec<usize>,
+    /// Original index of the run's first point.
+    first: usize,
+}
+
+/// Splits the points at the knuckles and removes consecutive duplicates in each run.
+fn runs(points: &[Vec2], knuckles: &[usize], diag: f64, notes: &mut Vec<String>) -> Vec<Run> {
+    let mut cuts = vec![0];
+    cuts.extend(knuckles.iter().copied());
+    cuts.push(points.len() - 1);
+    let eps2 = (DUPLICATE_RELATIVE * diag).powi(2);
+    let mut out = Vec::new();
+    for w in cuts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let mut run = Run {
+            points: Vec::with_capacity(b - a + 1),
+            map: Vec::with_capacity(b - a + 1),
+            first: a,
+        };
+        for (i, &q) in points.iter().enumerate().take(b + 1).skip(a) {
+            if run.points.last().is_some_and(|&l| dist2(l, q) <= eps2) {
+                notes.push(format!("point {i} repeats point {}; counted once", i - 1));
+            } else {
+                run.points.push(q);
+            }
+            run.map.push(run.points.len() - 1);
+        }
+        if run.points.len() < 2 {
+            notes.push(format!(
+                "points {a} to {b} coincide; that piece of the section is dropped"
+            ));
+            continue;
+        }
+        out.push(run);
+    }
+    out
+}
+
+/// Maps parameters t ∈ [0, 1] onto the domain of a uniform knot vector with `count` control
+/// points: the knots the NURBS Book would place for these parameters (averaging for
+/// interpolation, eq. 9.8; the spread of eq. 9.68 for fewer control points) are sent onto the
+/// uniform knots, linearly in between. Every knot span then holds as many points as the
+/// placed knots would give it, which keeps the system well conditioned however unevenly
+/// the points are spaced.
+fn map_to_uniform_knots(t: &mut [f64], count: usize, degree: usize) {
+    let m = t.len() - 1;
+    let n = count - 1;
+    let p = degree;
+    let spans = n + 1 - p;
+    if spans < 2 {
+        return;
+    }
+    let mut tau = Vec::with_capacity(spans + 1);
+    tau.push(0.0);
+    for j in 1..spans {
+        let v = if n == m {
+            t[j..j + p].iter().sum::<f64>() / p as f64
+        } else {
+            let d = (m + 1) as f64 / spans as f64;
+            let jd = j as f64 * d;
+            let i = (jd.floor() as usize).clamp(1, m);
+            let a = jd - i as f64;
+            (1.0 - a) * t[i - 1] + a * t[i]
+        };
+        tau.push(v);
+    }
+    tau.push(1.0);
+    if tau.windows(2).any(|w| !(w[1] > w[0])) {
+        return;
+    }
+    for v in t.iter_mut() {
+        let k = tau.partition_point(|&x| x <= *v).clamp(1, spans);
+        let (a, b) = (tau[k - 1], tau[k]);
+        *v = ((k - 1) as f64 + (*v - a) / (b - a)) / spans as f64;
+    }
+}
+
+/// Parameters t_j ∈ [0, 1] of the points, d_j = ‖Q_j − Q_{j−1}‖^α.
+pub fn initial_params(points: &[Vec2], kind: Parameterization) -> Vec<f64> {
+    let alpha = kind.alpha();
+    let mut t = Vec::with_capacity(points.len());
+    t.push(0.0);
+    let mut acc = 0.0;
+    for w in points.windows(2) {
+        let d = dist2(w[0], w[1]).sqrt();
+        acc += if alpha == 0.0 {
+            1.0
+        } else if alpha == 1.0 {
+            d
+        } else {
+            d.powf(alpha)
+        };
+        t.push(acc);
+    }
+    if acc > 0.0 {
+        for v in &mut t {
+            *v /= acc;
+        }
+    }
+    if let Some(last) = t.last_mut() {
+        *last = 1.0;
+    }
+    t
+}
+
+fn knot_vector(kind: KnotKind, count: usize, degree: usize) -> Vec<f64> {
+    match kind {
+        KnotKind::Uniform => BSpline::uniform_knots(count, degree),
+        KnotKind::Clamped => BSpline::clamped_knots(count, degree),
+    }
+}
+
+/// Solves the KKT system [AᵀA + μD₂ᵀD₂, Cᵀ; C, 0][P; λ] = [AᵀQ; d] for both coordinates at
+/// once, by LU with partial pivoting.
+fn solve_kkt(
+    q: &[Vec2],
+    u: &[f64],
+    degree: usize,
+    knots: &[f64],
+    count: usize,
+    mu: f64,
+) -> Option<Vec<Vec2>> {
+    let p = degree;
+    let n = count - 1;
+    let size = count + 2;
+    let mut kkt = DMatrix::<f64>::zeros(size, size);
+    let mut rhs = DMatrix::<f64>::zeros(size, 2);
+    for (&uj, qj) in u.iter().zip(q) {
+        let span = basis::find_span(n, p, uj, knots);
+        let b = basis::basis_funs(span, uj, p, knots);
+        let base = span - p;
+        for r in 0..=p {
+            for c in 0..=p {
+                kkt[(base + r, base + c)] += b[r] * b[c];
+            }
+            rhs[(base + r, 0)] += b[r] * qj[0];
+            rhs[(base + r, 1)] += b[r] * qj[1];
+        }
+    }
+    if mu > 0.0 {
+        const D: [f64; 3] = [1.0, -2.0, 1.0];
+        for i in 1..n {
+            for (r, dr) in D.iter().enumerate() {
+                for (c, dc) in D.iter().enumerate() {
+                    kkt[(i - 1 + r, i - 1 + c)] += mu * dr * dc;
+                }
+            }
+        }
+    }
+    let (u_min, u_max) = (knots[p], knots[n + 1]);
+    for (row, (uc, qc)) in [(u_min, q[0]), (u_max, q[q.len() - 1])]
+        .into_iter()
+        .enumerate()
+    {
+        let span = basis::find_span(n, p, uc, knots);
+        let b = basis::basis_funs(span, uc, p, knots);
+        let r = count + row;
+        for (k, bk) in b.iter().enumerate().take(p + 1) {
+            kkt[(r, span - p + k)] = *bk;
+            kkt[(span - p + k, r)] = *bk;
+        }
+        rhs[(r, 0)] = qc[0];
+        rhs[(r, 1)] = qc[1];
+    }
+    let sol = kkt.lu().solve(&rhs)?;
+    let ctrl: Vec<Vec2> = (0..count).map(|i| [sol[(i, 0)], sol[(i, 1)]]).collect();
+    if ctrl.iter().flatten().all(|v| v.is_finite()) {
+        Some(ctrl)
+    } else {
+        None
+    }
+}
+
+/// Least-squares fit at fixed parameters, with a tiny extra smoothing where the system is
+/// singular (too few points in some span).
+fn solve_curve(
+    q: &[Vec2],
+    u: &[f64],
+    degree: usize,
+    knots: &[f64],
+    count: usize,
+    mu: f64,
+) -> Result<BSpline, FitError> {
+    let ctrl = solve_kkt(q, u, degree, knots, count, mu)
+        .or_else(|| solve_kkt(q, u, degree, knots, count, mu.max(1e-9)))
+        .or_else(|| solve_kkt(q, u, degree, knots, count, mu.max(1e-5)))
+        .ok_or(FitError::Singular)?;
+    BSpline::new(degree, knots.to_vec(), ctrl).map_err(FitError::Control)
+}
+
+/// Newton's method on g(u) = (C(u) − q)·C'(u) from u0, kept in the domain, with a
+/// backtracking step that never increases the distance. Returns (u, distance², converged).
+fn newton_project(curve: &BSpline, q: Vec2, u0: f64) -> (f64, f64, bool) {
+    let (a, b) = curve.domain();
+    let mut u = u0.clamp(a, b);
+    let [mut c, mut d1, mut d2] = curve.derivs(u);
+    let mut f = dist2(c, q);
+    for _ in 0..30 {
+        let r = [c[0] - q[0], c[1] - q[1]];
+        let g = r[0] * d1[0] + r[1] * d1[1];
+        let speed2 = d1[0] * d1[0] + d1[1] * d1[1];
+        let h = speed2 + r[0] * d2[0] + r[1] * d2[1];
+        if speed2 == 0.0 || g == 0.0 {
+            return (u, f, true);
+        }
+        // Newton where the model is convex, Gauss–Newton otherwise.
+        let mut step = if h > 0.0 { -g / h } else { -g / speed2 };
+        let mut accepted = None;
+        for _ in 0..12 {
+            let nu = (u + step).clamp(a, b);
+            if nu == u {
+                break;
+            }
+            let nd = curve.derivs(nu);
+            let nf = dist2(nd[0], q);
+            if nf <= f {
+                accepted = Some((nu, nd, nf));
+                break;
+            }
+            step *= 0.5;
+        }
+        let Some((nu, nd, nf)) = accepted else {
+            // No step improves: a minimum (possibly on the domain boundary).
+            return (u, f, true);
+        };
+        let du = (nu - u).abs();
+        u = nu;
+        [c, d1, d2] = nd;
+        f = nf;
+        if du <= 1e-15 * (b - a).max(1.0) + 1e-15 * u.abs() {
+            return (u, f, true);
+        }
+    }
+    (u, f, false)
+}
+
+/// The closest point of `curve` to q: (u, distance). Newton from `guess` when given; where
+/// that fails to converge, or there is no guess, Newton from the best of a sampling of every
+/// span.
+pub fn project(curve: &BSpline, q: Vec2, guess: Option<f64>) -> (f64, f64) {
+    if let Some(g) = guess {
+        let (u, f, ok) = newton_project(curve, q, g);
+        if ok {
+            return (u, f.sqrt());
+        }
+    }
+    let p = curve.degree();
+    let mut best = (curve.domain().0, f64::INFINITY);
+    const SAMPLES: usize = 8;
+    for s in curve.segments() {
+        for k in 0..=SAMPLES {
+            let t = k as f64 / SAMPLES as f64;
+            let d = dist2(s.point_local(p, t), q);
+            if d < best.1 {
+                best = (s.u0 + t * (s.u1 - s.u0), d);
+            }
+        }
+    }
+    let (u, f, _) = newton_project(curve, q, best.0);
+    let (u, f) = if f <= best.1 { (u, f) } else { best };
+    (u, f.sqrt())
+}
+
+/// One piece fitted with a fixed degree and control-point count.
+struct PieceFit {
+    curve: BSpline,
+    /// Closest-point parameters of the run's points on `curve`.
+    params: Vec<f64>,
+    /// Squared distances at those parameters.
+    sq_errors: Vec<f64>,
+    iterations: usize,
+}
+
+impl PieceFit {
+    fn sum_sq(&self) -> f64 {
+        self.sq_errors.iter().sum()
+    }
+
+    fn max_error(&self) -> f64 {
+        self.sq_errors.iter().fold(0.0f64, |a, &e| a.max(e)).sqrt()
+    }
+}
+
+/// Closest-point parameters of the interior points (ends stay at the domain ends, where the
+/// constraints hold them) and their squared errors.
+fn project_all(curve: &BSpline, q: &[Vec2], guesses: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let m = q.len() - 1;
+    let (a, b) = curve.domain();
+    let mut params = Vec::with_capacity(q.len());
+    let mut errs = Vec::with_capacity(q.len());
+    for (j, (&qj, &g)) in q.iter().zip(guesses).enumerate() {
+        let (u, d) = if j == 0 {
+            (a, dist2(curve.point(a), qj).sqrt())
+        } else if j == m {
+            (b, dist2(curve.point(b), qj).sqrt())
+        } else {
+            project(curve, qj, Some(g))
+        };
+        params.push(u);
+        errs.push(d * d);
+    }
+    (params, errs)
+}
+
+/// Fits one run with `count` control points of `degree`, then reparameterizes by closest
+/// points until the RMS stops improving by [`REPARAM_MIN_IMPROVEMENT`] (relative), or after
+/// `settings.reparam_iterations` steps. The best curve seen is kept, so the RMS never grows.
+fn fit_fixed(
+    q: &[Vec2],
+    degree: usize,
+    count: usize,
+    settings: &FitSettings,
+    diag: f64,
+) -> Result<PieceFit, FitError> {
+    let knots = knot_vector(settings.knots, count, degree);
+    let mut u0 = initial_params(q, settings.parameterization);
+    if settings.knots == KnotKind::Uniform && std::env::var("HF_MAP").is_ok() {
+        map_to_uniform_knots(&mut u0, count, degree);
+    }
+    let curve = solve_curve(q, &u0, degree, &knots, count, settings.smoothing)?;
+    let (params, sq_errors) = project_all(&curve, q, &u0);
+    let mut best = PieceFit {
+        curve,
+        params,
+        sq_errors,
+        iterations: 0,
+    };
+    let floor = (1e-14 * diag).powi(2) * q.len() as f64;
+    for it in 1..=settings.reparam_iterations {
+        let old = best.sum_sq();
+        if old <= floor {
+            break;
+        }
+        let curve = solve_curve(q, &best.params, degree, &knots, count, settings.smoothing)?;
+        let (params, sq_errors) = project_all(&curve, q, &best.params);
+        let cand = PieceFit {
+            curve,
+            params,
+            sq_errors,
+            iterations: it,
+        };
+        let new = cand.sum_sq();
+        // Compare RMS values (square roots of the sums).
+        let improvement = 1.0 - (new / old).sqrt();
+        if new < old {
+            best = cand;
+        } else {
+            best.iterations = it;
+        }
+        if !(improvement >= REPARAM_MIN_IMPROVEMENT) {
+            break;
+        }
+    }
+    Ok(best)
+}
+
+/// Fits one run of distinct points according to the settings: fixed count or automatic.
+fn fit_run(
+    q: &[Vec2],
+    settings: &FitSettings,
+    diag: f64,
+    label: &str,
+    notes: &mut Vec<String>,
+) -> Result<PieceFit, FitError> {
+    let points = q.len();
+    let mut degree = settings.degree.clamp(1, MAX_DEGREE);
+    if points < degree + 1 {
+        degree = points - 1;
+        notes.push(format!(
+            "{label}{points} points: degree lowered to {degree}{}",
+            if degree == 1 {
+                " (a straight line)"
+            } else {
+                ""
+            }
+        ));
+    }
+    let min_count = degree + 1;
+    match settings.control_points {
+        ControlPoints::Count(k) => {
+            let mut count = k;
+            if count > points {
+                notes.push(format!(
+                    "{label}{k} control points asked but only {points} points: using {points}"
+                ));
+                count = points;
+            }
+            if count < min_count {
+                let lowered = count.max(2) - 1;
+                notes.push(format!(
+                    "{label}{count} control points are too few for degree {degree}: degree lowered to {lowered}"
+                ));
+                degree = lowered;
+                count = count.max(2);
+            }
+            fit_fixed(q, degree, count, settings, diag)
+        }
+        ControlPoints::Auto => {
+            let target = settings.tolerance * diag;
+            let passes = |f: &PieceFit| f.max_error() <= target;
+            let mut lo = min_count;
+            let first = fit_fixed(q, degree, lo, settings, diag)?;
+            if passes(&first) || lo == points {
+                return Ok(first);
+            }
+            // Bisection on the count: `lo` fails, `hi` passes (interpolation always does).
+            let mut hi = points;
+            let mut hi_fit: Option<PieceFit> = None;
+            while hi - lo > 1 {
+                let mid = (lo + hi) / 2;
+                let f = fit_fixed(q, degree, mid, settings, diag)?;
+                if passes(&f) {
+                    hi = mid;
+                    hi_fit = Some(f);
+                } else {
+                    lo = mid;
+                }
+            }
+            match hi_fit {
+                Some(f) => Ok(f),
+                None => fit_fixed(q, degree, hi, settings, diag),
+            }
+        }
+    }
+}
+
+/// Checks the points and knuckles that every curve construction needs.
+fn check_points(points: &[Vec2], knuckles: &[usize]) -> Result<(), FitError> {
+    if let Some(index) = points
+        .iter()
+        .position(|p| !p[0].is_finite() || !p[1].is_finite())
+    {
+        return Err(FitError::NonFinite { index });
+    }
+    if points.len() < 2 {
+        return Err(FitError::TooFewPoints {
+            distinct: points.len(),
+        });
+    }
+    let last = points.len() - 2;
+    let mut prev = 0;
+    for &k in knuckles {
+        if k == 0 || k > last || k <= prev && prev != 0 {
+            return Err(FitError::Knuckle {
+                index: k,
+                last: last.max(1),
+            });
+        }
+        prev = k;
+    }
+    Ok(())
+}
+
+/// Fits a station: one B-spline piece per knuckle-free run of points, each with its ends
+/// interpolated, so the section is C0 at every knuckle and nothing there is rounded.
+pub fn fit_section(
+    points: &[Vec2],
+    knuckles: &[usize],
+    settings: &FitSettings,
+) -> Result<SectionFit, FitError> {
+    check_points(points, knuckles)?;
+    let diag = bbox_diagonal(points);
+    let mut notes = Vec::new();
+    let runs = runs(points, knuckles, diag, &mut notes);
+    if runs.is_empty() {
+        return Err(FitError::TooFewPoints { distinct: 1 });
+    }
+    let multi = runs.len() > 1;
+    let mut pieces = Vec::with_capacity(runs.len());
+    let mut params = vec![0.0; points.len()];
+    let mut errors = vec![0.0; points.len()];
+    let mut iterations = 0;
+    for (j, run) in runs.iter().enumerate() {
+        let label = if multi {
+            format!(
+                "piece {j} (points {}..{}): ",
+                run.first,
+                run.first + run.map.len() - 1
+            )
+        } else {
+            String::new()
+        };
+        let fit = fit_run(&run.points, settings, diag, &label, &mut notes)?;
+        iterations = iterations.max(fit.iterations);
+        let (a, b) = fit.curve.domain();
+        for (k, &local) in run.map.iter().enumerate() {
+            let i = run.first + k;
+            // A knuckle point is the end of one piece and the start of the next: keep the
+            // parameter of the earlier piece.
+            if k == 0 && j > 0 && i == runs[j - 1].first + runs[j - 1].map.len() - 1 {
+                continue;
+            }
+            params[i] = j as f64 + (fit.params[local] - a) / (b - a);
+            errors[i] = fit.sq_errors[local].sqrt();
+        }
+        pieces.push(fit.curve);
+    }
+    SectionFit::from_pieces(
+        pieces,
+        params,
+        errors,
+        iterations,
+        settings.degree,
+        false,
+        notes,
+    )
+}
+
+/// A station curve from hand-set control points, used as-is. `piece_counts` splits the
+/// control points among knuckle pieces (`None`: one piece). Each piece has the settings'
+/// degree (lowered where it has too few control points) and knot kind. The points are then
+/// projected onto the curve for the RMS and the errors.
+pub fn evaluate_control(
+    points: &[Vec2],
+    control: &[Vec2],
+    piece_counts: Option<&[usize]>,
+    settings: &FitSettings,
+) -> Result<SectionFit, FitError> {
+    if let Some(index) = points
+        .iter()
+        .position(|p| !p[0].is_finite() || !p[1].is_finite())
+    {
+        return Err(FitError::NonFinite { index });
+    }
+    let whole = [control.len()];
+    let counts = piece_counts.unwrap_or(&whole);
+    let mut pieces = Vec::with_capacity(counts.len());
+    let mut notes = Vec::new();
+    let mut start = 0;
+    for &count in counts {
+        let end = (start + count).min(control.len());
+        let ctrl = control[start..end].to_vec();
+        start = end;
+        let degree = settings.degree.min(ctrl.len().saturating_sub(1)).max(1);
+        if degree < settings.degree {
+            notes.push(format!(
+                "{} hand-set control points: degree lowered to {degree}",
+                ctrl.len()
+            ));
+        }
+        if ctrl.len() < 2 {
+            return Err(FitError::Control(super::SplineError::TooFewControlPoints {
+                count: ctrl.len(),
+                degree: settings.degree,
+            }));
+        }
+        let knots = knot_vector(settings.knots, ctrl.len(), degree);
+        pieces.push(BSpline::new(degree, knots, ctrl).map_err(FitError::Control)?);
+    }
+    let section = Section::new(pieces).map_err(FitError::Control)?;
+    let mut params = Vec::with_capacity(points.len());
+    let mut errors = Vec::with_capacity(points.len());
+    for &q in points {
+        let (t, d) = section.nearest(q);
+        params.push(t);
+        errors.push(d);
+    }
+    SectionFit::from_pieces(
+        section.pieces().to_vec(),
+        params,
+        errors,
+        0,
+        settings.degree,
+        true,
+        notes,
+    )
+}

@@ -1,0 +1,85 @@
+//! B-spline curves and the section fit: basis functions, curves with exact integrals,
+//! piecewise sections (knuckles), equal arc-length resampling and the least-squares fit.
+//!
+//! Nothing here knows about hull files or the UI; every function takes points and settings.
+
+pub mod arclength;
+pub mod basis;
+pub mod curve;
+pub mod fit;
+pub mod gauss;
+pub mod section;
+
+pub use curve::{BSpline, Vec2};
+pub use fit::{FitSettings, SectionFit, fit_section};
+pub use section::Section;
+
+/// Why a curve could not be built from its parts.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SplineError {
+    /// The degree is outside 1..=7.
+    #[error("degree {degree} is not supported (use 1 to 7)")]
+    Degree {
+        /// The degree asked for.
+        degree: usize,
+    },
+    /// A degree-p curve needs at least p + 1 control points.
+    #[error("{count} control points are too few for degree {degree} (need at least {})", degree + 1)]
+    TooFewControlPoints {
+        /// Control points given.
+        count: usize,
+        /// Degree asked for.
+        degree: usize,
+    },
+    /// The knot vector must have n + p + 2 entries.
+    #[error("the knot vector has {found} entries, expected {expected}")]
+    KnotCount {
+        /// n + p + 2.
+        expected: usize,
+        /// What was given.
+        found: usize,
+    },
+    /// A knot or control point is NaN or infinite.
+    #[error("a knot or control point is not a finite number")]
+    NonFinite,
+    /// Knots must not decrease.
+    #[error("the knots decrease")]
+    KnotsDecrease,
+    /// U_p = U_{n+1}: the curve would have no extent.
+    #[error("the knot vector leaves the curve an empty domain")]
+    EmptyDomain,
+    /// A section needs at least one piece.
+    #[error("a section needs at least one curve piece")]
+    NoPieces,
+}
+
+/// Why a section could not be fitted.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FitError {
+    /// Fewer than two distinct points: there is no curve to fit.
+    #[error("needs at least 2 distinct points, has {distinct}")]
+    TooFewPoints {
+        /// Distinct points found.
+        distinct: usize,
+    },
+    /// A point coordinate is NaN or infinite.
+    #[error("point {index} is not finite")]
+    NonFinite {
+        /// Index of the point.
+        index: usize,
+    },
+    /// A knuckle index does not name an interior point.
+    #[error("knuckle {index} is not an interior point (valid: 1 to {last})")]
+    Knuckle {
+        /// The knuckle index given.
+        index: usize,
+        /// The largest interior index.
+        last: usize,
+    },
+    /// The least-squares system had no unique solution even with regularisation.
+    #[error("the fit's linear system is singular; try fewer control points or more smoothing")]
+    Singular,
+    /// Hand-set control points do not make a valid curve.
+    #[error("hand-set control points: {0}")]
+    Control(SplineError),
+}
