@@ -135,6 +135,9 @@ pub struct Station {
     pub fit: FitOverrides,
     /// Control points set by hand; used as-is instead of a fit.
     pub control: Option<Vec<[f64; 2]>>,
+    /// With `control` on a station with knuckles: how many of the control points belong to
+    /// each piece, keel to deck (`control_pieces` in the file; an extension of the contract).
+    pub control_pieces: Option<Vec<usize>>,
 }
 
 impl Station {

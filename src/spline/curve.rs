@@ -704,7 +704,7 @@ mod tests {
         let mut prev = c.point(0.0)[1] - 1.0;
         for k in 1..20000 {
             // Offset samples: several roots sit exactly on knots.
-            let v = c.point((k as f64 + 0.318) / 20000.0)[1] - 1.0;
+            let v = c.point((k as f64 + 0.4321) / 20000.0)[1] - 1.0;
             if v * prev < 0.0 {
                 changes += 1;
             }
