@@ -10,4 +10,5 @@
 
 pub mod cli;
 pub mod hull;
+pub mod shapes;
 pub mod spline;

@@ -283,43 +283,104 @@ fn runs(points: &[Vec2], knuckles: &[usize], diag: f64, notes: &mut Vec<String>)
     out
 }
 
-/// Maps parameters t ∈ [0, 1] onto the domain of a uniform knot vector with `count` control
-/// points: the knots the NURBS Book would place for these parameters (averaging for
-/// interpolation, eq. 9.8; the spread of eq. 9.68 for fewer control points) are sent onto the
-/// uniform knots, linearly in between. Every knot span then holds as many points as the
-/// placed knots would give it, which keeps the system well conditioned however unevenly
-/// the points are spaced.
-fn map_to_uniform_knots(t: &mut [f64], count: usize, degree: usize) {
-    let m = t.len() - 1;
+/// The smallest basis value that counts as "this point supports this control point" in the
+/// Schoenberg–Whitney check. The end basis functions of an unclamped cubic reach only 1/6 at
+/// the domain ends, so the margin must stay below that.
+const SUPPORT_MARGIN: f64 = 0.05;
+
+/// The Schoenberg–Whitney condition with a margin: every control point can be matched to its
+/// own point (in increasing order) at which its basis function is at least
+/// [`SUPPORT_MARGIN`]. Without it the least-squares system is singular or so badly
+/// conditioned that the curve loops between the points.
+fn well_supported(u: &[f64], knots: &[f64], degree: usize, count: usize) -> bool {
     let n = count - 1;
-    let p = degree;
-    let spans = n + 1 - p;
-    if spans < 2 {
-        return;
+    let mut j = 0;
+    for i in 0..=n {
+        loop {
+            let Some(&uj) = u.get(j) else {
+                return false;
+            };
+            j += 1;
+            let span = basis::find_span(n, degree, uj, knots);
+            if span >= i && span <= i + degree {
+                let b = basis::basis_funs(span, uj, degree, knots);
+                if b[i + degree - span] >= SUPPORT_MARGIN {
+                    break;
+                }
+            }
+        }
     }
-    let mut tau = Vec::with_capacity(spans + 1);
-    tau.push(0.0);
-    for j in 1..spans {
-        let v = if n == m {
-            t[j..j + p].iter().sum::<f64>() / p as f64
-        } else {
-            let d = (m + 1) as f64 / spans as f64;
-            let jd = j as f64 * d;
-            let i = (jd.floor() as usize).clamp(1, m);
-            let a = jd - i as f64;
-            (1.0 - a) * t[i - 1] + a * t[i]
-        };
-        tau.push(v);
+    true
+}
+
+/// Between consecutive points, a sound curve stays within this fraction of their distance
+/// from the straight line joining them. (A quarter circle sampled only at its ends bulges
+/// 0.21 of its chord.) A curve that goes further loops or overshoots: its parameters do not
+/// suit the knots.
+const MAX_BULGE: f64 = 0.25;
+
+/// True when the curve stays near the points' polyline between every pair of consecutive
+/// points (at their parameters u), as a fair curve through them does.
+fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
+    for (w, uw) in q.windows(2).zip(u.windows(2)) {
+        let (a, b) = (w[0], w[1]);
+        let d = [b[0] - a[0], b[1] - a[1]];
+        let len2 = d[0] * d[0] + d[1] * d[1];
+        if len2 == 0.0 {
+            continue;
+        }
+        for f in [0.25, 0.5, 0.75] {
+            let c = curve.point(uw[0] + f * (uw[1] - uw[0]));
+            let r = [c[0] - a[0], c[1] - a[1]];
+            let s = ((r[0] * d[0] + r[1] * d[1]) / len2).clamp(0.0, 1.0);
+            let off = [r[0] - s * d[0], r[1] - s * d[1]];
+            if off[0] * off[0] + off[1] * off[1] > MAX_BULGE * MAX_BULGE * len2 {
+                return false;
+            }
+        }
     }
-    tau.push(1.0);
-    if tau.windows(2).any(|w| !(w[1] > w[0])) {
-        return;
+    true
+}
+
+/// The first least-squares curve of a fit: with the settings' parameterization, moved towards
+/// uniform spacing (in quarter steps) only as far as needed for a sound system: every control
+/// point supported by its own point (Schoenberg–Whitney, with a margin) and a curve that
+/// stays near the points' polyline. Unevenly spaced points with uniform knots otherwise leave knot spans
+/// without points. Returns the curve, its parameters and the blend weight used (0 = as set).
+fn first_fit(
+    q: &[Vec2],
+    settings: &FitSettings,
+    knots: &[f64],
+    degree: usize,
+    count: usize,
+) -> Result<(BSpline, Vec<f64>, f64), FitError> {
+    let chosen = initial_params(q, settings.parameterization);
+    let uniform = initial_params(q, Parameterization::Uniform);
+    let weights: &[f64] = if settings.parameterization == Parameterization::Uniform {
+        &[1.0]
+    } else {
+        &[0.0, 0.25, 0.5, 0.75, 1.0]
+    };
+    let mut last_err = FitError::Singular;
+    for &w in weights {
+        let u: Vec<f64> = chosen
+            .iter()
+            .zip(&uniform)
+            .map(|(c, un)| (1.0 - w) * c + w * un)
+            .collect();
+        if w < 1.0 && !well_supported(&u, knots, degree, count) {
+            continue;
+        }
+        match solve_curve(q, &u, degree, knots, count, settings.smoothing) {
+            Ok(curve) => {
+                if w >= 1.0 || stays_near(&curve, q, &u) {
+                    return Ok((curve, u, w));
+                }
+            }
+            Err(e) => last_err = e,
+        }
     }
-    for v in t.iter_mut() {
-        let k = tau.partition_point(|&x| x <= *v).clamp(1, spans);
-        let (a, b) = (tau[k - 1], tau[k]);
-        *v = ((k - 1) as f64 + (*v - a) / (b - a)) / spans as f64;
-    }
+    Err(last_err)
 }
 
 /// Parameters t_j ∈ [0, 1] of the points, d_j = ‖Q_j − Q_{j−1}‖^α.
@@ -356,6 +417,9 @@ fn knot_vector(kind: KnotKind, count: usize, degree: usize) -> Vec<f64> {
         KnotKind::Clamped => BSpline::clamped_knots(count, degree),
     }
 }
+
+/// The smallest pivot of the KKT factorisation, relative to the largest, that is accepted.
+const MIN_PIVOT_RATIO: f64 = 1e-10;
 
 /// Solves the KKT system [AᵀA + μD₂ᵀD₂, Cᵀ; C, 0][P; λ] = [AᵀQ; d] for both coordinates at
 /// once, by LU with partial pivoting.
@@ -409,7 +473,17 @@ fn solve_kkt(
         rhs[(r, 0)] = qc[0];
         rhs[(r, 1)] = qc[1];
     }
-    let sol = kkt.lu().solve(&rhs)?;
+    let lu = kkt.lu();
+    // Reject near-singular systems: their solutions interpolate to a few digits only, with
+    // loops between the points. The pivot ratio is a cheap lower bound of the condition.
+    let pivots = lu.u().diagonal();
+    let (lo, hi) = pivots
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), v| (lo.min(v.abs()), hi.max(v.abs())));
+    if !(lo > MIN_PIVOT_RATIO * hi) {
+        return None;
+    }
+    let sol = lu.solve(&rhs)?;
     let ctrl: Vec<Vec2> = (0..count).map(|i| [sol[(i, 0)], sol[(i, 1)]]).collect();
     if ctrl.iter().flatten().all(|v| v.is_finite()) {
         Some(ctrl)
@@ -516,6 +590,8 @@ struct PieceFit {
     /// Squared distances at those parameters.
     sq_errors: Vec<f64>,
     iterations: usize,
+    /// How far the starting parameters were moved towards uniform spacing (0 = not at all).
+    blend: f64,
 }
 
 impl PieceFit {
@@ -549,57 +625,83 @@ fn project_all(curve: &BSpline, q: &[Vec2], guesses: &[f64]) -> (Vec<f64>, Vec<f
     (params, errs)
 }
 
-/// Fits one run with `count` control points of `degree`, then reparameterizes by closest
-/// points until the RMS stops improving by [`REPARAM_MIN_IMPROVEMENT`] (relative), or after
-/// `settings.reparam_iterations` steps. The best curve seen is kept, so the RMS never grows.
-fn fit_fixed(
+/// The first fit of one run with `count` control points of `degree`, with its closest-point
+/// parameters and errors.
+fn start_fit(
     q: &[Vec2],
     degree: usize,
     count: usize,
     settings: &FitSettings,
-    diag: f64,
 ) -> Result<PieceFit, FitError> {
     let knots = knot_vector(settings.knots, count, degree);
-    let mut u0 = initial_params(q, settings.parameterization);
-    if settings.knots == KnotKind::Uniform && std::env::var("HF_MAP").is_ok() {
-        map_to_uniform_knots(&mut u0, count, degree);
-    }
-    let curve = solve_curve(q, &u0, degree, &knots, count, settings.smoothing)?;
+    let (curve, u0, blend) = first_fit(q, settings, &knots, degree, count)?;
     let (params, sq_errors) = project_all(&curve, q, &u0);
-    let mut best = PieceFit {
+    Ok(PieceFit {
         curve,
         params,
         sq_errors,
         iterations: 0,
-    };
-    let floor = (1e-14 * diag).powi(2) * q.len() as f64;
-    for it in 1..=settings.reparam_iterations {
-        let old = best.sum_sq();
+        blend,
+    })
+}
+
+/// Reparameterizes by closest points and refits, up to `max_steps` more steps in all
+/// (counting those already taken), until the RMS improves by less than
+/// [`REPARAM_MIN_IMPROVEMENT`] (relative). The best curve seen is kept, so the RMS never grows.
+fn refine(
+    fit: &mut PieceFit,
+    q: &[Vec2],
+    settings: &FitSettings,
+    diag: f64,
+    max_steps: usize,
+) -> Result<(), FitError> {
+    // Below this the points are interpolated to round-off: nothing left to refine.
+    let floor = (1e-10 * diag).powi(2) * q.len() as f64;
+    let degree = fit.curve.degree();
+    let count = fit.curve.control().len();
+    let omega: f64 = std::env::var("HF_OMEGA").ok().and_then(|v| v.parse().ok()).unwrap_or(1.0);
+    let mut prev: Option<Vec<f64>> = None;
+    while fit.iterations < max_steps {
+        let old = fit.sum_sq();
         if old <= floor {
             break;
         }
-        let curve = solve_curve(q, &best.params, degree, &knots, count, settings.smoothing)?;
-        let (params, sq_errors) = project_all(&curve, q, &best.params);
-        let cand = PieceFit {
-            curve,
-            params,
-            sq_errors,
-            iterations: it,
+        fit.iterations += 1;
+        let target: Vec<f64> = match &prev {
+            Some(p) if omega != 1.0 => {
+                let (a, b) = fit.curve.domain();
+                fit.params.iter().zip(p).map(|(x, y)| (y + omega * (x - y)).clamp(a, b)).collect()
+            }
+            _ => fit.params.clone(),
         };
-        let new = cand.sum_sq();
+        prev = Some(fit.params.clone());
+        let curve = solve_curve(
+            q,
+            &target,
+            degree,
+            fit.curve.knots(),
+            count,
+            settings.smoothing,
+        )?;
+        let (params, sq_errors) = project_all(&curve, q, &fit.params);
+        let new: f64 = sq_errors.iter().sum();
         // Compare RMS values (square roots of the sums).
         let improvement = 1.0 - (new / old).sqrt();
-        if new < old {
-            best = cand;
-        } else {
-            best.iterations = it;
+        if new < old && stays_near(&curve, q, &params) {
+            fit.curve = curve;
+            fit.params = params;
+            fit.sq_errors = sq_errors;
         }
         if !(improvement >= REPARAM_MIN_IMPROVEMENT) {
             break;
         }
     }
-    Ok(best)
+    Ok(())
 }
+
+/// Reparameterization steps given to each candidate while the automatic count is searched;
+/// the chosen one then gets the rest.
+const SEARCH_STEPS: usize = 2;
 
 /// Fits one run of distinct points according to the settings: fixed count or automatic.
 fn fit_run(
@@ -623,6 +725,7 @@ fn fit_run(
         ));
     }
     let min_count = degree + 1;
+    let full = settings.reparam_iterations;
     match settings.control_points {
         ControlPoints::Count(k) => {
             let mut count = k;
@@ -640,33 +743,47 @@ fn fit_run(
                 degree = lowered;
                 count = count.max(2);
             }
-            fit_fixed(q, degree, count, settings, diag)
+            let mut fit = start_fit(q, degree, count, settings)?;
+            refine(&mut fit, q, settings, diag, full)?;
+            Ok(fit)
         }
         ControlPoints::Auto => {
             let target = settings.tolerance * diag;
-            let passes = |f: &PieceFit| f.max_error() <= target;
+            let search = SEARCH_STEPS.min(full);
+            let candidate = |count: usize| -> Result<PieceFit, FitError> {
+                let mut fit = start_fit(q, degree, count, settings)?;
+                refine(&mut fit, q, settings, diag, search)?;
+                Ok(fit)
+            };
+            // Galloping search (counts lo+1, lo+2, lo+4, ...), then bisection: most sections
+            // need only a few more control points than the minimum.
             let mut lo = min_count;
-            let first = fit_fixed(q, degree, lo, settings, diag)?;
-            if passes(&first) || lo == points {
-                return Ok(first);
-            }
-            // Bisection on the count: `lo` fails, `hi` passes (interpolation always does).
-            let mut hi = points;
-            let mut hi_fit: Option<PieceFit> = None;
-            while hi - lo > 1 {
-                let mid = (lo + hi) / 2;
-                let f = fit_fixed(q, degree, mid, settings, diag)?;
-                if passes(&f) {
-                    hi = mid;
-                    hi_fit = Some(f);
-                } else {
-                    lo = mid;
+            let mut fit = candidate(lo)?;
+            if fit.max_error() > target && lo < points {
+                let mut step = 1;
+                let mut hi = loop {
+                    let next = (lo + step).min(points);
+                    let f = candidate(next)?;
+                    if f.max_error() <= target || next == points {
+                        fit = f;
+                        break next;
+                    }
+                    lo = next;
+                    step *= 2;
+                };
+                while hi - lo > 1 {
+                    let mid = (lo + hi) / 2;
+                    let f = candidate(mid)?;
+                    if f.max_error() <= target {
+                        hi = mid;
+                        fit = f;
+                    } else {
+                        lo = mid;
+                    }
                 }
             }
-            match hi_fit {
-                Some(f) => Ok(f),
-                None => fit_fixed(q, degree, hi, settings, diag),
-            }
+            refine(&mut fit, q, settings, diag, full)?;
+            Ok(fit)
         }
     }
 }
@@ -728,6 +845,13 @@ pub fn fit_section(
             String::new()
         };
         let fit = fit_run(&run.points, settings, diag, &label, &mut notes)?;
+        if fit.blend > 0.0 {
+            notes.push(format!(
+                "{label}{} parameters moved {:.0} % towards uniform spacing: the points are too unevenly spaced for uniform knots",
+                settings.parameterization.as_str(),
+                100.0 * fit.blend
+            ));
+        }
         iterations = iterations.max(fit.iterations);
         let (a, b) = fit.curve.domain();
         for (k, &local) in run.map.iter().enumerate() {
