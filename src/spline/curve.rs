@@ -270,12 +270,25 @@ fn dedup_close(out: &mut Vec<f64>, start: usize, eps: f64) {
     out.truncate(w);
 }
 
-fn binomial(n: usize, k: usize) -> f64 {
-    let mut r = 1.0;
-    for i in 0..k {
-        r = r * (n - i) as f64 / (i + 1) as f64;
+/// Binomial coefficients C(n, k) for n ≤ MAX_DEGREE (Pascal's triangle at compile time).
+const BINOMIAL: [[f64; M]; M] = {
+    let mut t = [[0.0; M]; M];
+    let mut n = 0;
+    while n < M {
+        t[n][0] = 1.0;
+        let mut k = 1;
+        while k <= n {
+            t[n][k] = t[n - 1][k - 1] + if k < n { t[n - 1][k] } else { 0.0 };
+            k += 1;
+        }
+        n += 1;
     }
-    r
+    t
+};
+
+#[inline]
+fn binomial(n: usize, k: usize) -> f64 {
+    BINOMIAL[n][k]
 }
 
 /// A non-rational B-spline curve of degree p with n + 1 control points in the (y, z) plane.

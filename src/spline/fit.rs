@@ -139,7 +139,7 @@ impl Default for FitSettings {
 }
 
 /// Relative RMS improvement below which the reparameterization stops.
-pub const REPARAM_MIN_IMPROVEMENT: f64 = 1e-3;
+pub const REPARAM_MIN_IMPROVEMENT: f64 = 5e-3;
 
 /// Points closer than this fraction of the section's diagonal count as one point.
 const DUPLICATE_RELATIVE: f64 = 1e-12;
@@ -320,7 +320,7 @@ fn well_supported(u: &[f64], knots: &[f64], degree: usize, count: usize) -> bool
 const MAX_BULGE: f64 = 0.25;
 
 /// True when the curve stays near the points' polyline between every pair of consecutive
-/// points (at their parameters u), as a fair curve through them does.
+/// points (tested half-way between their parameters u), as a fair curve through them does.
 fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
     for (w, uw) in q.windows(2).zip(u.windows(2)) {
         let (a, b) = (w[0], w[1]);
@@ -329,14 +329,12 @@ fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
         if len2 == 0.0 {
             continue;
         }
-        for f in [0.25, 0.5, 0.75] {
-            let c = curve.point(uw[0] + f * (uw[1] - uw[0]));
-            let r = [c[0] - a[0], c[1] - a[1]];
-            let s = ((r[0] * d[0] + r[1] * d[1]) / len2).clamp(0.0, 1.0);
-            let off = [r[0] - s * d[0], r[1] - s * d[1]];
-            if off[0] * off[0] + off[1] * off[1] > MAX_BULGE * MAX_BULGE * len2 {
-                return false;
-            }
+        let c = curve.point(0.5 * (uw[0] + uw[1]));
+        let r = [c[0] - a[0], c[1] - a[1]];
+        let s = ((r[0] * d[0] + r[1] * d[1]) / len2).clamp(0.0, 1.0);
+        let off = [r[0] - s * d[0], r[1] - s * d[1]];
+        if off[0] * off[0] + off[1] * off[1] > MAX_BULGE * MAX_BULGE * len2 {
+            return false;
         }
     }
     true
@@ -509,14 +507,21 @@ fn solve_curve(
     BSpline::new(degree, knots.to_vec(), ctrl).map_err(FitError::Control)
 }
 
+/// Newton steps allowed for an exact closest point.
+const NEWTON_MAX_ITER: usize = 30;
+
+/// Newton steps per point in one reparameterization step: the outer iteration converges
+/// only linearly, so polishing every projection to round-off there is wasted work.
+const REPARAM_NEWTON_STEPS: usize = 2;
+
 /// Newton's method on g(u) = (C(u) − q)·C'(u) from u0, kept in the domain, with a
 /// backtracking step that never increases the distance. Returns (u, distance², converged).
-fn newton_project(curve: &BSpline, q: Vec2, u0: f64) -> (f64, f64, bool) {
+fn newton_project(curve: &BSpline, q: Vec2, u0: f64, max_iter: usize) -> (f64, f64, bool) {
     let (a, b) = curve.domain();
     let mut u = u0.clamp(a, b);
     let [mut c, mut d1, mut d2] = curve.derivs(u);
     let mut f = dist2(c, q);
-    for _ in 0..30 {
+    for _ in 0..max_iter {
         let r = [c[0] - q[0], c[1] - q[1]];
         let g = r[0] * d1[0] + r[1] * d1[1];
         let speed2 = d1[0] * d1[0] + d1[1] * d1[1];
@@ -548,7 +553,7 @@ fn newton_project(curve: &BSpline, q: Vec2, u0: f64) -> (f64, f64, bool) {
         u = nu;
         [c, d1, d2] = nd;
         f = nf;
-        if du <= 1e-15 * (b - a).max(1.0) + 1e-15 * u.abs() {
+        if du <= 1e-13 * (b - a) {
             return (u, f, true);
         }
     }
@@ -560,7 +565,7 @@ fn newton_project(curve: &BSpline, q: Vec2, u0: f64) -> (f64, f64, bool) {
 /// span.
 pub fn project(curve: &BSpline, q: Vec2, guess: Option<f64>) -> (f64, f64) {
     if let Some(g) = guess {
-        let (u, f, ok) = newton_project(curve, q, g);
+        let (u, f, ok) = newton_project(curve, q, g, NEWTON_MAX_ITER);
         if ok {
             return (u, f.sqrt());
         }
@@ -577,7 +582,7 @@ pub fn project(curve: &BSpline, q: Vec2, guess: Option<f64>) -> (f64, f64) {
             }
         }
     }
-    let (u, f, _) = newton_project(curve, q, best.0);
+    let (u, f, _) = newton_project(curve, q, best.0, NEWTON_MAX_ITER);
     let (u, f) = if f <= best.1 { (u, f) } else { best };
     (u, f.sqrt())
 }
@@ -585,6 +590,8 @@ pub fn project(curve: &BSpline, q: Vec2, guess: Option<f64>) -> (f64, f64) {
 /// One piece fitted with a fixed degree and control-point count.
 struct PieceFit {
     curve: BSpline,
+    /// The parameters `curve` was fitted at.
+    fitted_at: Vec<f64>,
     /// Closest-point parameters of the run's points on `curve`.
     params: Vec<f64>,
     /// Squared distances at those parameters.
@@ -605,8 +612,14 @@ impl PieceFit {
 }
 
 /// Closest-point parameters of the interior points (ends stay at the domain ends, where the
-/// constraints hold them) and their squared errors.
-fn project_all(curve: &BSpline, q: &[Vec2], guesses: &[f64]) -> (Vec<f64>, Vec<f64>) {
+/// constraints hold them) and their squared errors: exact closest points, or only
+/// `newton_steps` Newton steps from the guesses.
+fn project_all(
+    curve: &BSpline,
+    q: &[Vec2],
+    guesses: &[f64],
+    newton_steps: Option<usize>,
+) -> (Vec<f64>, Vec<f64>) {
     let m = q.len() - 1;
     let (a, b) = curve.domain();
     let mut params = Vec::with_capacity(q.len());
@@ -616,6 +629,9 @@ fn project_all(curve: &BSpline, q: &[Vec2], guesses: &[f64]) -> (Vec<f64>, Vec<f
             (a, dist2(curve.point(a), qj).sqrt())
         } else if j == m {
             (b, dist2(curve.point(b), qj).sqrt())
+        } else if let Some(steps) = newton_steps {
+            let (u, f, _) = newton_project(curve, qj, g, steps);
+            (u, f.sqrt())
         } else {
             project(curve, qj, Some(g))
         };
@@ -626,18 +642,36 @@ fn project_all(curve: &BSpline, q: &[Vec2], guesses: &[f64]) -> (Vec<f64>, Vec<f
 }
 
 /// The first fit of one run with `count` control points of `degree`, with its closest-point
-/// parameters and errors.
+/// parameters and errors. `warm` are parameters from a fit with another count, which start
+/// this one closer to its own closest points than the settings' parameterization would.
 fn start_fit(
     q: &[Vec2],
     degree: usize,
     count: usize,
     settings: &FitSettings,
+    warm: Option<&[f64]>,
 ) -> Result<PieceFit, FitError> {
     let knots = knot_vector(settings.knots, count, degree);
+    if let Some(u) = warm {
+        if let Ok(curve) = solve_curve(q, u, degree, &knots, count, settings.smoothing) {
+            if stays_near(&curve, q, u) {
+                let (params, sq_errors) = project_all(&curve, q, u, Some(REPARAM_NEWTON_STEPS));
+                return Ok(PieceFit {
+                    curve,
+                    fitted_at: u.to_vec(),
+                    params,
+                    sq_errors,
+                    iterations: 0,
+                    blend: 0.0,
+                });
+            }
+        }
+    }
     let (curve, u0, blend) = first_fit(q, settings, &knots, degree, count)?;
-    let (params, sq_errors) = project_all(&curve, q, &u0);
+    let (params, sq_errors) = project_all(&curve, q, &u0, Some(REPARAM_NEWTON_STEPS));
     Ok(PieceFit {
         curve,
+        fitted_at: u0,
         params,
         sq_errors,
         iterations: 0,
@@ -645,63 +679,85 @@ fn start_fit(
     })
 }
 
-/// Reparameterizes by closest points and refits, up to `max_steps` more steps in all
-/// (counting those already taken), until the RMS improves by less than
-/// [`REPARAM_MIN_IMPROVEMENT`] (relative). The best curve seen is kept, so the RMS never grows.
+/// Over-relaxation of the parameter correction: the next fit uses
+/// u + ω (projection − u). Closest-point correction converges linearly and slowly where the
+/// curve must bend between sparse points; ω ≈ 1.8 roughly halves the steps. A step that
+/// does not improve the RMS is retried without it.
+const OVER_RELAXATION: f64 = 1.8;
+
+/// Reparameterizes by closest points and refits, up to `max_steps` steps in all (counting
+/// those already taken), until the RMS improves by less than `min_improvement` (relative)
+/// or, with `done`, until that says the fit is good enough. The best curve seen is
+/// kept, so the RMS never grows.
 fn refine(
     fit: &mut PieceFit,
     q: &[Vec2],
     settings: &FitSettings,
     diag: f64,
     max_steps: usize,
+    min_improvement: f64,
+    done: Option<&dyn Fn(&PieceFit) -> bool>,
 ) -> Result<(), FitError> {
     // Below this the points are interpolated to round-off: nothing left to refine.
     let floor = (1e-10 * diag).powi(2) * q.len() as f64;
     let degree = fit.curve.degree();
     let count = fit.curve.control().len();
-    let omega: f64 = std::env::var("HF_OMEGA").ok().and_then(|v| v.parse().ok()).unwrap_or(1.0);
-    let mut prev: Option<Vec<f64>> = None;
+    let (a, b) = fit.curve.domain();
+    let mut omega = OVER_RELAXATION;
     while fit.iterations < max_steps {
         let old = fit.sum_sq();
-        if old <= floor {
+        if old <= floor || done.is_some_and(|d| d(fit)) {
             break;
         }
         fit.iterations += 1;
-        let target: Vec<f64> = match &prev {
-            Some(p) if omega != 1.0 => {
-                let (a, b) = fit.curve.domain();
-                fit.params.iter().zip(p).map(|(x, y)| (y + omega * (x - y)).clamp(a, b)).collect()
-            }
-            _ => fit.params.clone(),
-        };
-        prev = Some(fit.params.clone());
-        let curve = solve_curve(
-            q,
-            &target,
-            degree,
-            fit.curve.knots(),
-            count,
-            settings.smoothing,
-        )?;
-        let (params, sq_errors) = project_all(&curve, q, &fit.params);
+        let last = q.len() - 1;
+        let next: Vec<f64> = fit
+            .fitted_at
+            .iter()
+            .zip(&fit.params)
+            .enumerate()
+            .map(|(j, (&u, &p))| {
+                if j == 0 || j == last {
+                    p
+                } else {
+                    (u + omega * (p - u)).clamp(a, b)
+                }
+            })
+            .collect();
+        let curve = solve_curve(q, &next, degree, fit.curve.knots(), count, settings.smoothing)?;
+        let (params, sq_errors) = project_all(&curve, q, &next, Some(REPARAM_NEWTON_STEPS));
         let new: f64 = sq_errors.iter().sum();
         // Compare RMS values (square roots of the sums).
         let improvement = 1.0 - (new / old).sqrt();
         if new < old && stays_near(&curve, q, &params) {
             fit.curve = curve;
+            fit.fitted_at = next;
             fit.params = params;
             fit.sq_errors = sq_errors;
+        } else if omega > 1.0 {
+            omega = 1.0;
+            continue;
         }
-        if !(improvement >= REPARAM_MIN_IMPROVEMENT) {
+        if !(improvement >= min_improvement) {
             break;
         }
     }
     Ok(())
 }
 
-/// Reparameterization steps given to each candidate while the automatic count is searched;
-/// the chosen one then gets the rest.
-const SEARCH_STEPS: usize = 2;
+/// The fit's errors at the exact closest points of its final curve, which is what the RMS
+/// and the largest error are reported at.
+fn finish(fit: &mut PieceFit, q: &[Vec2]) {
+    let (params, sq_errors) = project_all(&fit.curve, q, &fit.params, None);
+    fit.params = params;
+    fit.sq_errors = sq_errors;
+}
+
+/// While the automatic count is searched, a candidate is refined only while each step
+/// improves its RMS by at least this much (relative); the chosen one then gets the rest.
+/// A candidate that fails only because it has not converged yet would otherwise cost a
+/// needless extra control point.
+const SEARCH_MIN_IMPROVEMENT: f64 = 0.05;
 
 /// Fits one run of distinct points according to the settings: fixed count or automatic.
 fn fit_run(
@@ -743,28 +799,49 @@ fn fit_run(
                 degree = lowered;
                 count = count.max(2);
             }
-            let mut fit = start_fit(q, degree, count, settings)?;
-            refine(&mut fit, q, settings, diag, full)?;
+            let mut fit = start_fit(q, degree, count, settings, None)?;
+            refine(&mut fit, q, settings, diag, full, REPARAM_MIN_IMPROVEMENT, None)?;
+            finish(&mut fit, q);
             Ok(fit)
         }
         ControlPoints::Auto => {
             let target = settings.tolerance * diag;
-            let search = SEARCH_STEPS.min(full);
-            let candidate = |count: usize| -> Result<PieceFit, FitError> {
-                let mut fit = start_fit(q, degree, count, settings)?;
-                refine(&mut fit, q, settings, diag, search)?;
+            // Hydrostatics need the area more than any single point: a candidate must also
+            // keep the area of the interpolating curve to `tolerance` (relative).
+            let interpolating = FitSettings {
+                smoothing: 0.0,
+                ..*settings
+            };
+            let area_ref = start_fit(q, degree, points, &interpolating, None)
+                .ok()
+                .filter(|f| f.max_error() <= 1e-9 * diag)
+                .map(|f| f.curve.area());
+            let area_allowance =
+                area_ref.map(|a| settings.tolerance * (a.abs() + 1e-3 * diag * diag));
+            let passes = |f: &PieceFit| {
+                f.max_error() <= target
+                    && match (area_ref, area_allowance) {
+                        (Some(a), Some(tol)) => (f.curve.area() - a).abs() <= tol,
+                        _ => true,
+                    }
+            };
+            let mut warm: Option<Vec<f64>> = None;
+            let mut candidate = |count: usize| -> Result<PieceFit, FitError> {
+                let mut fit = start_fit(q, degree, count, settings, warm.as_deref())?;
+                refine(&mut fit, q, settings, diag, full, SEARCH_MIN_IMPROVEMENT, Some(&passes))?;
+                warm = Some(fit.params.clone());
                 Ok(fit)
             };
             // Galloping search (counts lo+1, lo+2, lo+4, ...), then bisection: most sections
             // need only a few more control points than the minimum.
             let mut lo = min_count;
             let mut fit = candidate(lo)?;
-            if fit.max_error() > target && lo < points {
+            if !passes(&fit) && lo < points {
                 let mut step = 1;
                 let mut hi = loop {
                     let next = (lo + step).min(points);
                     let f = candidate(next)?;
-                    if f.max_error() <= target || next == points {
+                    if passes(&f) || next == points {
                         fit = f;
                         break next;
                     }
@@ -774,7 +851,7 @@ fn fit_run(
                 while hi - lo > 1 {
                     let mid = (lo + hi) / 2;
                     let f = candidate(mid)?;
-                    if f.max_error() <= target {
+                    if passes(&f) {
                         hi = mid;
                         fit = f;
                     } else {
@@ -782,8 +859,17 @@ fn fit_run(
                     }
                 }
             }
-            refine(&mut fit, q, settings, diag, full)?;
-            Ok(fit)
+            // The last refinement can move the curve off a criterion it met during the
+            // search: then one more control point.
+            loop {
+                refine(&mut fit, q, settings, diag, full, REPARAM_MIN_IMPROVEMENT, None)?;
+                finish(&mut fit, q);
+                let count = fit.curve.control().len();
+                if passes(&fit) || count >= points {
+                    return Ok(fit);
+                }
+                fit = start_fit(q, degree, count + 1, settings, Some(&fit.params))?;
+            }
         }
     }
 }
