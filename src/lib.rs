@@ -11,5 +11,7 @@
 pub mod cli;
 pub mod fitted;
 pub mod hull;
+pub mod hydro;
+pub mod loft;
 pub mod shapes;
 pub mod spline;

@@ -1,0 +1,114 @@
+//! Hulls built from formulas, shared by the loft and hydrostatics tests.
+#![allow(dead_code)]
+
+use hullfit::hull::model::KnotKind;
+use hullfit::hull::{Design, FitOverrides, Hull, Station, Units};
+
+/// The Wigley hull y = (B/2)(1 − (2ξ/L)²)(1 − (d/T)²), ξ = x − L/2, d = T − z, sampled at
+/// `stations` equally spaced stations and `waterlines` waterlines from the keel to `top`
+/// (z = T gives the classical hull ending at the waterline).
+pub fn wigley(l: f64, b: f64, t: f64, stations: usize, waterlines: usize, top: f64) -> Hull {
+    let mut hull = Hull {
+        name: "Wigley hull".to_string(),
+        units: Units::Metre,
+        design: Design {
+            lpp: Some(l),
+            beam: Some(b),
+            draft: Some(t),
+            depth: Some(top),
+            density: None,
+        },
+        ..Hull::default()
+    };
+    for s in 0..stations {
+        let x = l * s as f64 / (stations - 1) as f64;
+        let u = 2.0 * (x - l / 2.0) / l;
+        let points = (0..waterlines)
+            .map(|j| {
+                let z = top * j as f64 / (waterlines - 1) as f64;
+                let d = (t - z) / t;
+                [(b / 2.0 * (1.0 - u * u) * (1.0 - d * d)).max(0.0), z]
+            })
+            .collect();
+        hull.stations.push(Station::new(x, points));
+    }
+    hull
+}
+
+/// The classical Wigley hull of the brief: L = 100, B = 10, T = 6.25, 21 × 11, top at T.
+pub fn wigley_classic() -> Hull {
+    wigley(100.0, 10.0, 6.25, 21, 11, 6.25)
+}
+
+/// A box barge of length `l`, half-breadth `b`, depth `d` with a bilge of "radius" `r` made
+/// of hand-set control points: a straight bottom, a quadratic Bézier corner with control
+/// points (b − r, 0), (b, 0), (b, r), a straight vertical side. Three pieces (knuckles at
+/// the bilge ends), so the geometry is exactly polynomial. `n` stations, square ends.
+pub fn parabolic_bilge_barge(l: f64, b: f64, d: f64, r: f64, n: usize) -> Hull {
+    let mut hull = Hull {
+        name: "box barge".to_string(),
+        units: Units::Metre,
+        design: Design {
+            lpp: Some(l),
+            beam: Some(2.0 * b),
+            draft: Some(d / 2.0),
+            depth: Some(d),
+            density: Some(1.0),
+        },
+        fit: FitOverrides {
+            knots: Some(KnotKind::Clamped),
+            ..FitOverrides::default()
+        },
+        ..Hull::default()
+    };
+    let points = vec![
+        [0.0, 0.0],
+        [b - r, 0.0],
+        [b - r / 4.0, r / 4.0],
+        [b, r],
+        [b, d],
+    ];
+    let control = vec![
+        [0.0, 0.0],
+        [b - r, 0.0],
+        [b - r, 0.0],
+        [b, 0.0],
+        [b, r],
+        [b, r],
+        [b, d],
+    ];
+    for k in 0..n {
+        let x = l * k as f64 / (n - 1) as f64;
+        let mut st = Station::new(x, points.clone());
+        st.knuckles = vec![1, 3];
+        st.control = Some(control.clone());
+        st.control_pieces = Some(vec![2, 3, 2]);
+        hull.stations.push(st);
+    }
+    hull
+}
+
+/// The same hull with every length multiplied by `k`, in `units`.
+pub fn scaled(hull: &Hull, k: f64, units: Units) -> Hull {
+    let mut h = hull.clone();
+    h.units = units;
+    let s = |v: Option<f64>| v.map(|v| v * k);
+    h.design.lpp = s(h.design.lpp);
+    h.design.beam = s(h.design.beam);
+    h.design.draft = s(h.design.draft);
+    h.design.depth = s(h.design.depth);
+    for st in &mut h.stations {
+        st.x *= k;
+        for p in &mut st.points {
+            p[0] *= k;
+            p[1] *= k;
+        }
+        if let Some(c) = &mut st.control {
+            for p in c {
+                p[0] *= k;
+                p[1] *= k;
+            }
+        }
+    }
+    h
+}
