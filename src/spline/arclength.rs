@@ -56,6 +56,19 @@ fn fast_speed(seg: &Segment, p: usize, t: f64) -> f64 {
     (d[0] * d[0] + d[1] * d[1]).sqrt()
 }
 
+/// ∫ speed over local [a, b] by 3-point Gauss–Legendre, written out for the resampling's
+/// inner loop (the steps there are short: the rule's error, O(h⁶), is far below round-off).
+#[inline]
+fn length_gl3(seg: &Segment, p: usize, a: f64, b: f64) -> f64 {
+    const X: f64 = 0.774_596_669_241_483_4; // √(3/5)
+    const W_END: f64 = 5.0 / 9.0;
+    const W_MID: f64 = 8.0 / 9.0;
+    let half = 0.5 * (b - a);
+    let mid = 0.5 * (a + b);
+    half * (W_END * (fast_speed(seg, p, mid - half * X) + fast_speed(seg, p, mid + half * X))
+        + W_MID * fast_speed(seg, p, mid))
+}
+
 /// ∫ speed over local [a, b] of one segment, with a rule sized to the interval: short
 /// intervals (the common case when resampling finely) need only a few nodes.
 #[inline]
@@ -154,6 +167,12 @@ pub fn param_at_length(curve: &BSpline, table: &ArcTable, s: f64) -> f64 {
 }
 
 /// Appends `segments + 1` points of `curve` at equal arc-length steps to `out`.
+///
+/// The points are found in order, each from the one before: a second-order Taylor step of
+/// t(s) gives the next parameter to O(Δs³), one Gauss–Legendre integral of the speed over
+/// the short step measures where it landed, and one Newton correction finishes it. A step
+/// that lands badly (or crosses into the next Bézier segment) falls back to the bracketed
+/// solver, so the result never depends on the fast path being right.
 pub fn resample_piece(curve: &BSpline, table: &ArcTable, segments: usize, out: &mut Vec<Vec2>) {
     let p = curve.degree();
     let segs = curve.segments();
@@ -168,18 +187,49 @@ pub fn resample_piece(curve: &BSpline, table: &ArcTable, segments: usize, out: &
         out.extend(std::iter::repeat_n(first, segments));
         return;
     }
+    let step = total / segments as f64;
     let mut i = 0;
-    let mut cur = (0.0, 0.0);
+    let (mut t, mut s) = (0.0, 0.0);
     for k in 1..segments {
         let target = total * k as f64 / segments as f64;
         while i + 1 < segs.len() && target > table.cumulative[i + 1] {
             i += 1;
-            cur = (0.0, table.cumulative[i]);
+            (t, s) = (0.0, table.cumulative[i]);
         }
-        cur = solve_in_segment(&segs[i], p, cur, table.cumulative[i + 1], target, total);
-        out.push(segs[i].point_local(p, cur.0));
+        let seg = &segs[i];
+        let end = table.cumulative[i + 1];
+        let guess = taylor_step(seg, p, t, target - s);
+        let landed = guess.filter(|&g| g > t && g <= 1.0).and_then(|g| {
+            let sg = s + length_gl3(seg, p, t, g);
+            let v = fast_speed(seg, p, g);
+            let corrected = g - (sg - target) / v;
+            // Accept when the correction is tiny against the step: then its own error,
+            // second order in the correction, is far below round-off.
+            ((sg - target).abs() <= 1e-5 * step && corrected > t && corrected <= 1.0)
+                .then_some(corrected)
+        });
+        (t, s) = match landed {
+            Some(c) => (c, target),
+            None => solve_in_segment(seg, p, (t, s), end, target, total),
+        };
+        out.push(seg.point_local(p, t));
     }
     out.push(last);
+}
+
+/// t + Δt with Δt the second-order Taylor step of the inverse arc length t(s) for an arc
+/// length increment `ds`: t' = 1/v and t'' = −v'/v³, v the speed.
+#[inline]
+fn taylor_step(seg: &Segment, p: usize, t: f64, ds: f64) -> Option<f64> {
+    let [_, d1, d2] = seg.derivs_local(p, t);
+    let v2 = d1[0] * d1[0] + d1[1] * d1[1];
+    if !(v2 > 0.0) {
+        return None;
+    }
+    let v = v2.sqrt();
+    let dv = (d1[0] * d2[0] + d1[1] * d2[1]) / v;
+    let dt = ds / v - 0.5 * ds * ds * dv / (v2 * v);
+    Some(t + dt)
 }
 
 #[cfg(test)]

@@ -24,6 +24,24 @@ pub struct Segment {
     pub bezier: [Vec2; M],
     /// Power-basis coefficients a_k of C(t) = Σ a_k t^k, for fast evaluation.
     power: [Vec2; M],
+    /// Power-basis coefficients of C'(t): entry k − 1 holds k·a_k.
+    hodograph: [Vec2; M],
+}
+
+/// Calls `$self.$f::<P>($t)` with the degree as a constant, so that the Horner loops unroll:
+/// evaluation is the innermost loop of fitting, resampling and hydrostatics.
+macro_rules! by_degree {
+    ($p:expr, $f:ident, $self:ident, $t:expr) => {
+        match $p {
+            1 => $self.$f::<1>($t),
+            2 => $self.$f::<2>($t),
+            3 => $self.$f::<3>($t),
+            4 => $self.$f::<4>($t),
+            5 => $self.$f::<5>($t),
+            6 => $self.$f::<6>($t),
+            _ => $self.$f::<7>($t),
+        }
+    };
 }
 
 impl Segment {
@@ -41,22 +59,32 @@ impl Segment {
             let c = binomial(p, k);
             *pk = [c * acc[0], c * acc[1]];
         }
+        let mut hodograph = [[0.0; 2]; M];
+        for k in 1..=p {
+            hodograph[k - 1] = [k as f64 * power[k][0], k as f64 * power[k][1]];
+        }
         Segment {
             u0,
             u1,
             bezier,
             power,
+            hodograph,
         }
     }
 
     /// The point and its first two derivatives with respect to the local t.
     #[inline]
     pub fn derivs_local(&self, p: usize, t: f64) -> [Vec2; 3] {
+        by_degree!(p, derivs_n, self, t)
+    }
+
+    #[inline(always)]
+    fn derivs_n<const P: usize>(&self, t: f64) -> [Vec2; 3] {
         let a = &self.power;
-        let mut c = a[p];
+        let mut c = a[P];
         let mut d1 = [0.0; 2];
         let mut d2 = [0.0; 2];
-        for k in (0..p).rev() {
+        for k in (0..P).rev() {
             for i in 0..2 {
                 d2[i] = d2[i] * t + 2.0 * d1[i];
                 d1[i] = d1[i] * t + c[i];
@@ -69,9 +97,14 @@ impl Segment {
     /// The point at local t.
     #[inline]
     pub fn point_local(&self, p: usize, t: f64) -> Vec2 {
+        by_degree!(p, point_n, self, t)
+    }
+
+    #[inline(always)]
+    fn point_n<const P: usize>(&self, t: f64) -> Vec2 {
         let a = &self.power;
-        let mut c = a[p];
-        for k in (0..p).rev() {
+        let mut c = a[P];
+        for k in (0..P).rev() {
             c[0] = c[0] * t + a[k][0];
             c[1] = c[1] * t + a[k][1];
         }
@@ -81,16 +114,17 @@ impl Segment {
     /// The first derivative with respect to the local t.
     #[inline]
     pub fn tangent_local(&self, p: usize, t: f64) -> Vec2 {
-        let a = &self.power;
-        if p == 0 {
-            return [0.0; 2];
-        }
-        let pf = p as f64;
-        let mut d = [pf * a[p][0], pf * a[p][1]];
-        for k in (1..p).rev() {
-            let kf = k as f64;
-            d[0] = d[0] * t + kf * a[k][0];
-            d[1] = d[1] * t + kf * a[k][1];
+        by_degree!(p, tangent_n, self, t)
+    }
+
+    #[inline(always)]
+    fn tangent_n<const P: usize>(&self, t: f64) -> Vec2 {
+        // The hodograph's power coefficients k·a_k are stored at index k − 1.
+        let h = &self.hodograph;
+        let mut d = h[P - 1];
+        for k in (0..P - 1).rev() {
+            d[0] = d[0] * t + h[k][0];
+            d[1] = d[1] * t + h[k][1];
         }
         d
     }
@@ -99,7 +133,7 @@ impl Segment {
     #[inline]
     pub fn speed_local(&self, p: usize, t: f64) -> f64 {
         let d = self.tangent_local(p, t);
-        d[0].hypot(d[1])
+        (d[0] * d[0] + d[1] * d[1]).sqrt()
     }
 
     /// Arc length over local [t0, t1], adaptive Gauss–Legendre to `abs_tol`.
