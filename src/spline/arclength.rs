@@ -199,9 +199,8 @@ pub fn resample_piece(curve: &BSpline, table: &ArcTable, segments: usize, out: &
         let seg = &segs[i];
         let end = table.cumulative[i + 1];
         let guess = taylor_step(seg, p, t, target - s);
-        let landed = guess.filter(|&g| g > t && g <= 1.0).and_then(|g| {
+        let landed = guess.filter(|&(g, _)| g > t && g <= 1.0).and_then(|(g, v)| {
             let sg = s + length_gl3(seg, p, t, g);
-            let v = fast_speed(seg, p, g);
             let corrected = g - (sg - target) / v;
             // Accept when the correction is tiny against the step: then its own error,
             // second order in the correction, is far below round-off.
@@ -218,9 +217,10 @@ pub fn resample_piece(curve: &BSpline, table: &ArcTable, segments: usize, out: &
 }
 
 /// t + Δt with Δt the second-order Taylor step of the inverse arc length t(s) for an arc
-/// length increment `ds`: t' = 1/v and t'' = −v'/v³, v the speed.
+/// length increment `ds` (t' = 1/v, t'' = −v'/v³, v the speed), and the speed predicted
+/// there to first order, which is all the Newton correction after it needs.
 #[inline]
-fn taylor_step(seg: &Segment, p: usize, t: f64, ds: f64) -> Option<f64> {
+fn taylor_step(seg: &Segment, p: usize, t: f64, ds: f64) -> Option<(f64, f64)> {
     let [_, d1, d2] = seg.derivs_local(p, t);
     let v2 = d1[0] * d1[0] + d1[1] * d1[1];
     if !(v2 > 0.0) {
@@ -229,7 +229,7 @@ fn taylor_step(seg: &Segment, p: usize, t: f64, ds: f64) -> Option<f64> {
     let v = v2.sqrt();
     let dv = (d1[0] * d2[0] + d1[1] * d2[1]) / v;
     let dt = ds / v - 0.5 * ds * ds * dv / (v2 * v);
-    Some(t + dt)
+    Some((t + dt, v + dv * dt))
 }
 
 #[cfg(test)]
