@@ -199,14 +199,16 @@ pub fn resample_piece(curve: &BSpline, table: &ArcTable, segments: usize, out: &
         let seg = &segs[i];
         let end = table.cumulative[i + 1];
         let guess = taylor_step(seg, p, t, target - s);
-        let landed = guess.filter(|&(g, _)| g > t && g <= 1.0).and_then(|(g, v)| {
-            let sg = s + length_gl3(seg, p, t, g);
-            let corrected = g - (sg - target) / v;
-            // Accept when the correction is tiny against the step: then its own error,
-            // second order in the correction, is far below round-off.
-            ((sg - target).abs() <= 1e-5 * step && corrected > t && corrected <= 1.0)
-                .then_some(corrected)
-        });
+        let landed = guess
+            .filter(|&(g, _)| g > t && g <= 1.0)
+            .and_then(|(g, v)| {
+                let sg = s + length_gl3(seg, p, t, g);
+                let corrected = g - (sg - target) / v;
+                // Accept when the correction is tiny against the step: then its own error,
+                // second order in the correction, is far below round-off.
+                ((sg - target).abs() <= 1e-5 * step && corrected > t && corrected <= 1.0)
+                    .then_some(corrected)
+            });
         (t, s) = match landed {
             Some(c) => (c, target),
             None => solve_in_segment(seg, p, (t, s), end, target, total),
@@ -275,10 +277,10 @@ mod tests {
             // Measure each segment independently: invert each point with the generic routine.
             let step = table.total() / n as f64;
             let mut prev_u = c.domain().0;
-            for k in 1..=n {
+            for (k, pk) in pts.iter().enumerate().skip(1) {
                 let u = param_at_length(&c, &table, step * k as f64);
                 let q = c.point(u);
-                let d = (q[0] - pts[k][0]).hypot(q[1] - pts[k][1]);
+                let d = (q[0] - pk[0]).hypot(q[1] - pk[1]);
                 assert!(d < 1e-10 * table.total(), "n = {n}, k = {k}: {d}");
                 let len = gauss::integrate_adaptive(prev_u, u, 1e-15 * step, 30, &mut |v| {
                     let [_, d1, _] = c.derivs(v);
