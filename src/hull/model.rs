@@ -1,7 +1,8 @@
 //! The in-memory hull: what a hull file says, after parsing and validation.
 //!
-//! Everything here is plain data. Parsing and writing live in [`super::file`], checks in
-//! [`super::validate`]; the geometry is computed elsewhere from these values.
+//! Everything here is plain data. Parsing lives in [`super::file`], writing in
+//! [`super::write`], checks in [`super::validate`]; the geometry is computed elsewhere from
+//! these values.
 
 use std::fmt;
 
@@ -150,6 +151,9 @@ impl Station {
         }
     }
 }
+
+/// The name of a hull whose file gives none.
+pub const DEFAULT_HULL_NAME: &str = "Unnamed hull";
 
 /// A whole hull file.
 #[derive(Debug, Clone, PartialEq, Default)]

@@ -1,0 +1,742 @@
+//! Reading hull files: TOML text → [`Hull`], with every error placed at file:line:column.
+//!
+//! The TOML is parsed into a spanned tree (`toml::de::DeTable`) and walked by hand rather than
+//! through serde, so that unknown keys, wrong types and bad values can each be reported with
+//! the exact place, the station and point, and a hint. The walk records the spans of the
+//! values that [`super::validate`] checks afterwards.
+
+use std::io::Read;
+use std::ops::Range;
+use std::path::Path;
+
+use toml::Spanned;
+use toml::de::{DeTable, DeValue};
+
+use super::error::{HullError, Location};
+use super::model::{
+    ControlPoints, DEFAULT_HULL_NAME, Design, FitOverrides, Hull, KnotKind, Parameterization,
+    Station, Units,
+};
+use super::validate;
+
+/// Hull files larger than this (50 MiB) are refused before they are read.
+pub const MAX_HULL_FILE_BYTES: u64 = 50 * 1024 * 1024;
+
+/// A byte range in the hull file's text.
+pub(crate) type Span = Range<usize>;
+
+/// Spans of the values in `[fit]` or a station's `fit = {..}`.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct FitSpans {
+    pub(crate) degree: Option<Span>,
+    pub(crate) control_points: Option<Span>,
+    pub(crate) tolerance: Option<Span>,
+    pub(crate) smoothing: Option<Span>,
+}
+
+/// Spans of the values of one `[[stations]]` table.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct StationSpans {
+    pub(crate) table: Option<Span>,
+    pub(crate) name: Option<Span>,
+    pub(crate) x: Option<Span>,
+    pub(crate) points: Option<Span>,
+    pub(crate) point: Vec<Span>,
+    pub(crate) knuckles: Option<Span>,
+    pub(crate) knuckle: Vec<Span>,
+    pub(crate) fit: FitSpans,
+    pub(crate) control: Option<Span>,
+    pub(crate) control_point: Vec<Span>,
+    pub(crate) control_pieces: Option<Span>,
+}
+
+/// Spans of the values of a hull file, for the messages of validation.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Spans {
+    pub(crate) name: Option<Span>,
+    pub(crate) lpp: Option<Span>,
+    pub(crate) beam: Option<Span>,
+    pub(crate) draft: Option<Span>,
+    pub(crate) depth: Option<Span>,
+    pub(crate) density: Option<Span>,
+    pub(crate) fit: FitSpans,
+    pub(crate) stations: Vec<StationSpans>,
+}
+
+/// Reads a hull file's text: refuses files over [`MAX_HULL_FILE_BYTES`] before reading them,
+/// checks that the text is UTF-8 and strips a UTF-8 byte-order mark.
+pub fn read_hull_text(path: &Path) -> Result<String, HullError> {
+    let bytes = read_limited(path, MAX_HULL_FILE_BYTES)?;
+    let origin = path.display().to_string();
+    match String::from_utf8(bytes) {
+        Ok(text) => Ok(strip_bom(&text).to_owned()),
+        Err(e) => {
+            let valid = e.utf8_error().valid_up_to();
+            let bytes = e.into_bytes();
+            // Everything before the first bad byte is valid, so it can place the error.
+            let before = std::str::from_utf8(&bytes[..valid]).unwrap_or_default();
+            Err(HullError::NotUtf8 {
+                at: Location::at_offset(origin, before, valid),
+            })
+        }
+    }
+}
+
+/// Reads at most `limit` bytes of `path`, refusing larger files (checked on the metadata
+/// first, and again while reading, for files that are not regular).
+pub(crate) fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, HullError> {
+    let file = std::fs::File::open(path).map_err(|e| HullError::io(path, "open the file", e))?;
+    let too_large = |size| HullError::TooLarge {
+        path: path.display().to_string(),
+        size,
+        limit,
+    };
+    if let Ok(meta) = file.metadata()
+        && meta.len() > limit
+    {
+        return Err(too_large(meta.len()));
+    }
+    let mut bytes = Vec::new();
+    file.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| HullError::io(path, "read the file", e))?;
+    if bytes.len() as u64 > limit {
+        return Err(too_large(bytes.len() as u64));
+    }
+    Ok(bytes)
+}
+
+/// `text` without a leading UTF-8 byte-order mark.
+pub(crate) fn strip_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
+/// Reads, parses and validates a hull file. I/O errors are [`HullError::is_io`]; everything
+/// else is bad data naming file:line:column.
+pub fn load_hull(path: &Path) -> Result<Hull, HullError> {
+    let text = read_hull_text(path)?;
+    parse_hull(&text, &path.display().to_string())
+}
+
+/// Parses and validates the text of a hull file. `origin` names the file in messages.
+///
+/// A missing `name` gives [`DEFAULT_HULL_NAME`]; a file without stations is a valid, empty
+/// hull (see [`Hull::ready_for_fit`] and [`Hull::ready_for_loft`] for what fitting and lofting
+/// need).
+pub fn parse_hull(text: &str, origin: &str) -> Result<Hull, HullError> {
+    let text = strip_bom(text);
+    let (hull, spans) = build_hull(text, origin)?;
+    validate::check(&hull, origin, Some((text, &spans)))?;
+    Ok(hull)
+}
+
+/// The hull a text describes, with the spans of its values, before validation.
+pub(crate) fn build_hull(text: &str, origin: &str) -> Result<(Hull, Spans), HullError> {
+    let cx = Cx { origin, text };
+    let root = DeTable::parse(text).map_err(|e| {
+        let offset = e.span().map_or(0, |s| s.start);
+        HullError::Syntax {
+            at: cx.at_offset(offset),
+            message: e.message().trim_end_matches('.').to_owned(),
+        }
+    })?;
+    let mut hull = Hull {
+        name: DEFAULT_HULL_NAME.to_owned(),
+        ..Hull::default()
+    };
+    let mut spans = Spans::default();
+    for (key, value) in in_source_order(root.get_ref()) {
+        match key.get_ref().as_ref() {
+            "name" => {
+                hull.name = cx.string(value, "name")?.to_owned();
+                spans.name = Some(value.span());
+            }
+            "units" => {
+                let s = cx.string(value, "units")?;
+                hull.units = Units::parse(s).ok_or_else(|| HullError::Invalid {
+                    at: cx.at(value),
+                    what: "units".into(),
+                    problem: format!(
+                        "unknown unit \"{s}\"; use \"m\" (metres, the default), \"mm\" or \"ft\""
+                    ),
+                })?;
+            }
+            "design" => hull.design = cx.design(value, &mut spans)?,
+            "fit" => {
+                let table = cx.table(value, "[fit]", "a table: write it as [fit]")?;
+                hull.fit = cx.fit(table, "[fit]", "", &mut spans.fit)?;
+            }
+            "stations" => {
+                let items = match value.get_ref() {
+                    DeValue::Array(items) => items,
+                    other => {
+                        return Err(cx.wrong_type(
+                            value,
+                            "stations",
+                            "an array of tables: write each station as [[stations]]",
+                            other,
+                        ));
+                    }
+                };
+                for (index, item) in items.iter().enumerate() {
+                    let (station, st_spans) = cx.station(item, index)?;
+                    hull.stations.push(station);
+                    spans.stations.push(st_spans);
+                }
+            }
+            other => return Err(cx.unknown_key(key, other, "the top level", TOP_KEYS)),
+        }
+    }
+    Ok((hull, spans))
+}
+
+const TOP_KEYS: &[&str] = &["name", "units", "design", "fit", "stations"];
+const DESIGN_KEYS: &[&str] = &["lpp", "beam", "draft", "depth", "density"];
+const FIT_KEYS: &[&str] = &[
+    "degree",
+    "control_points",
+    "tolerance",
+    "smoothing",
+    "parameterization",
+    "knots",
+    "reparam_iterations",
+];
+const STATION_KEYS: &[&str] = &[
+    "name",
+    "x",
+    "points",
+    "knuckles",
+    "fit",
+    "control",
+    "control_pieces",
+];
+
+/// A table's entries in the order they appear in the file (the map itself is sorted by key).
+fn in_source_order<'t, 'i>(
+    table: &'t DeTable<'i>,
+) -> Vec<(&'t Spanned<std::borrow::Cow<'i, str>>, &'t Spanned<DeValue<'i>>)> {
+    let mut entries: Vec<_> = table.iter().collect();
+    entries.sort_by_key(|(k, _)| k.span().start);
+    entries
+}
+
+/// The station's label in messages: `station "ST3" (index 3)`.
+pub(crate) fn station_label(name: Option<&str>, index: usize) -> String {
+    match name {
+        Some(name) => format!("station \"{name}\" (index {index})"),
+        None => format!("station \"ST{index}\" (index {index})"),
+    }
+}
+
+/// The walk's context: the file name and text, for placing errors.
+struct Cx<'a> {
+    origin: &'a str,
+    text: &'a str,
+}
+
+impl Cx<'_> {
+    fn at_offset(&self, offset: usize) -> Location {
+        Location::at_offset(self.origin, self.text, offset)
+    }
+
+    fn at<T>(&self, value: &Spanned<T>) -> Location {
+        self.at_offset(value.span().start)
+    }
+
+    fn wrong_type(
+        &self,
+        value: &Spanned<DeValue<'_>>,
+        what: &str,
+        expected: &str,
+        found: &DeValue<'_>,
+    ) -> HullError {
+        HullError::WrongType {
+            at: self.at(value),
+            what: what.to_owned(),
+            expected: expected.to_owned(),
+            found: describe(found),
+        }
+    }
+
+    fn unknown_key(
+        &self,
+        key: &Spanned<std::borrow::Cow<'_, str>>,
+        name: &str,
+        table: &str,
+        valid: &[&str],
+    ) -> HullError {
+        let hint = match closest(name, valid) {
+            Some(best) => format!("did you mean `{best}`? (valid keys here: {})", valid.join(", ")),
+            None => format!(
+                "valid keys here are: {}; remove or rename it",
+                valid.join(", ")
+            ),
+        };
+        HullError::UnknownKey {
+            at: self.at(key),
+            key: name.to_owned(),
+            table: table.to_owned(),
+            hint,
+        }
+    }
+
+    fn table<'v, 'i>(
+        &self,
+        value: &'v Spanned<DeValue<'i>>,
+        what: &str,
+        expected: &str,
+    ) -> Result<&'v DeTable<'i>, HullError> {
+        match value.get_ref() {
+            DeValue::Table(t) => Ok(t),
+            other => Err(self.wrong_type(value, what, expected, other)),
+        }
+    }
+
+    fn string<'v>(&self, value: &'v Spanned<DeValue<'_>>, what: &str) -> Result<&'v str, HullError> {
+        match value.get_ref() {
+            DeValue::String(s) => Ok(s.as_ref()),
+            other => Err(self.wrong_type(value, what, "a string in double quotes", other)),
+        }
+    }
+
+    /// A number: a TOML float, or an integer (`x = 50` means 50.0).
+    fn number(&self, value: &Spanned<DeValue<'_>>, what: &str) -> Result<f64, HullError> {
+        let parsed = match value.get_ref() {
+            DeValue::Integer(i) => i64::from_str_radix(i.as_str(), i.radix())
+                .ok()
+                .map(|i| i as f64),
+            DeValue::Float(f) => f.as_str().parse::<f64>().ok(),
+            other => {
+                let expected = if matches!(other, DeValue::String(_)) {
+                    "a number: write it without quotes"
+                } else {
+                    "a number"
+                };
+                return Err(self.wrong_type(value, what, expected, other));
+            }
+        };
+        match parsed {
+            // Overflow to infinity of a literal without `inf` is a magnitude problem, not a
+            // deliberate infinity; validation reports the infinities that are written as such.
+            Some(v) if v.is_infinite() && !self.text[value.span()].contains("inf") => {
+                Err(self.too_large(value, what))
+            }
+            Some(v) => Ok(v),
+            None => Err(self.too_large(value, what)),
+        }
+    }
+
+    fn too_large(&self, value: &Spanned<DeValue<'_>>, what: &str) -> HullError {
+        HullError::Invalid {
+            at: self.at(value),
+            what: what.to_owned(),
+            problem: format!(
+                "{} is too large to be a coordinate or setting; check the value",
+                &self.text[value.span()]
+            ),
+        }
+    }
+
+    /// A non-negative integer.
+    fn count(&self, value: &Spanned<DeValue<'_>>, what: &str) -> Result<usize, HullError> {
+        let DeValue::Integer(i) = value.get_ref() else {
+            let expected = match value.get_ref() {
+                DeValue::Float(_) => "an integer: write it without a decimal point",
+                _ => "an integer",
+            };
+            return Err(self.wrong_type(value, what, expected, value.get_ref()));
+        };
+        let n = i64::from_str_radix(i.as_str(), i.radix()).ok();
+        match n.and_then(|n| usize::try_from(n).ok()) {
+            Some(n) => Ok(n),
+            None => Err(HullError::Invalid {
+                at: self.at(value),
+                what: what.to_owned(),
+                problem: format!(
+                    "{} is not a valid count; use a whole number ≥ 0",
+                    &self.text[value.span()]
+                ),
+            }),
+        }
+    }
+
+    fn array<'v, 'i>(
+        &self,
+        value: &'v Spanned<DeValue<'i>>,
+        what: &str,
+        expected: &str,
+    ) -> Result<&'v [Spanned<DeValue<'i>>], HullError> {
+        match value.get_ref() {
+            DeValue::Array(a) => Ok(a.as_ref()),
+            other => Err(self.wrong_type(value, what, expected, other)),
+        }
+    }
+
+    /// A `[y, z]` pair.
+    fn pair(&self, value: &Spanned<DeValue<'_>>, what: &str) -> Result<[f64; 2], HullError> {
+        let expected = "a pair [y, z] of two numbers";
+        let items = self.array(value, what, expected)?;
+        if items.len() != 2 {
+            return Err(HullError::WrongType {
+                at: self.at(value),
+                what: what.to_owned(),
+                expected: expected.to_owned(),
+                found: format!("{} value(s)", items.len()),
+            });
+        }
+        let y = self.number(&items[0], &format!("{what}, y"))?;
+        let z = self.number(&items[1], &format!("{what}, z"))?;
+        Ok([y, z])
+    }
+
+    /// A list of `[y, z]` pairs, with the span of each.
+    fn pairs(
+        &self,
+        value: &Spanned<DeValue<'_>>,
+        what: &str,
+        item: &str,
+    ) -> Result<(Vec<[f64; 2]>, Vec<Span>), HullError> {
+        let items = self.array(
+            value,
+            what,
+            "an array of [y, z] pairs, e.g. [[0.0, 0.0], [3.2, 2.5]]",
+        )?;
+        let mut out = Vec::with_capacity(items.len());
+        let mut spans = Vec::with_capacity(items.len());
+        for (k, p) in items.iter().enumerate() {
+            out.push(self.pair(p, &format!("{what}, {item} {k}"))?);
+            spans.push(p.span());
+        }
+        Ok((out, spans))
+    }
+
+    /// A list of counts, with the span of each.
+    fn counts(
+        &self,
+        value: &Spanned<DeValue<'_>>,
+        what: &str,
+    ) -> Result<(Vec<usize>, Vec<Span>), HullError> {
+        let items = self.array(value, what, "an array of integers, e.g. [3, 7]")?;
+        let mut out = Vec::with_capacity(items.len());
+        let mut spans = Vec::with_capacity(items.len());
+        for (k, v) in items.iter().enumerate() {
+            out.push(self.count(v, &format!("{what}, entry {k}"))?);
+            spans.push(v.span());
+        }
+        Ok((out, spans))
+    }
+
+    fn design(
+        &self,
+        value: &Spanned<DeValue<'_>>,
+        spans: &mut Spans,
+    ) -> Result<Design, HullError> {
+        let table = self.table(value, "[design]", "a table: write it as [design]")?;
+        let mut design = Design::default();
+        for (key, value) in in_source_order(table) {
+            let name = key.get_ref().as_ref();
+            let (field, span) = match name {
+                "lpp" => (&mut design.lpp, &mut spans.lpp),
+                "beam" => (&mut design.beam, &mut spans.beam),
+                "draft" => (&mut design.draft, &mut spans.draft),
+                "depth" => (&mut design.depth, &mut spans.depth),
+                "density" => (&mut design.density, &mut spans.density),
+                other => return Err(self.unknown_key(key, other, "[design]", DESIGN_KEYS)),
+            };
+            *field = Some(self.number(value, &format!("[design] {name}"))?);
+            *span = Some(value.span());
+        }
+        Ok(design)
+    }
+
+    /// `[fit]` or a station's `fit = {..}`; `label` names the table, `prefix` starts each
+    /// value's name in messages.
+    fn fit(
+        &self,
+        table: &DeTable<'_>,
+        label: &str,
+        prefix: &str,
+        spans: &mut FitSpans,
+    ) -> Result<FitOverrides, HullError> {
+        let mut fit = FitOverrides::default();
+        for (key, value) in in_source_order(table) {
+            let name = key.get_ref().as_ref();
+            let what = if prefix.is_empty() {
+                format!("{label} {name}")
+            } else {
+                format!("{prefix}fit.{name}")
+            };
+            match name {
+                "degree" => {
+                    let d = self.count(value, &what).map_err(|e| match e {
+                        HullError::Invalid { at, what, .. } => HullError::Invalid {
+                            at,
+                            what,
+                            problem: validate::degree_problem(&self.text[value.span()]),
+                        },
+                        e => e,
+                    })?;
+                    fit.degree = Some(d);
+                    spans.degree = Some(value.span());
+                }
+                "control_points" => {
+                    let cp = match value.get_ref() {
+                        DeValue::String(s) if s.as_ref() == "auto" => ControlPoints::Auto,
+                        DeValue::Integer(_) => {
+                            let n = self.count(value, &what).map_err(|_| HullError::Invalid {
+                                at: self.at(value),
+                                what: what.clone(),
+                                problem: validate::control_points_problem(
+                                    &self.text[value.span()],
+                                ),
+                            })?;
+                            ControlPoints::Count(n)
+                        }
+                        other => {
+                            return Err(self.wrong_type(
+                                value,
+                                &what,
+                                "\"auto\" or an integer ≥ 2",
+                                other,
+                            ));
+                        }
+                    };
+                    fit.control_points = Some(cp);
+                    spans.control_points = Some(value.span());
+                }
+                "tolerance" => {
+                    fit.tolerance = Some(self.number(value, &what)?);
+                    spans.tolerance = Some(value.span());
+                }
+                "smoothing" => {
+                    fit.smoothing = Some(self.number(value, &what)?);
+                    spans.smoothing = Some(value.span());
+                }
+                "parameterization" => {
+                    let s = self.string(value, &what)?;
+                    fit.parameterization = Some(self.choice(
+                        value,
+                        &what,
+                        s,
+                        &["uniform", "chord", "centripetal"],
+                        Parameterization::parse,
+                    )?);
+                }
+                "knots" => {
+                    let s = self.string(value, &what)?;
+                    fit.knots = Some(self.choice(
+                        value,
+                        &what,
+                        s,
+                        &["uniform", "clamped"],
+                        KnotKind::parse,
+                    )?);
+                }
+                "reparam_iterations" => fit.reparam_iterations = Some(self.count(value, &what)?),
+                other => return Err(self.unknown_key(key, other, label, FIT_KEYS)),
+            }
+        }
+        Ok(fit)
+    }
+
+    fn choice<T>(
+        &self,
+        value: &Spanned<DeValue<'_>>,
+        what: &str,
+        s: &str,
+        valid: &[&str],
+        parse: fn(&str) -> Option<T>,
+    ) -> Result<T, HullError> {
+        parse(s).ok_or_else(|| {
+            let list = valid
+                .iter()
+                .map(|v| format!("\"{v}\""))
+                .collect::<Vec<_>>()
+                .join(", ");
+            let problem = match closest(s, valid) {
+                Some(best) => format!("unknown value \"{s}\"; did you mean \"{best}\"? (one of {list})"),
+                None => format!("unknown value \"{s}\"; use one of {list}"),
+            };
+            HullError::Invalid {
+                at: self.at(value),
+                what: what.to_owned(),
+                problem,
+            }
+        })
+    }
+
+    fn station(
+        &self,
+        item: &Spanned<DeValue<'_>>,
+        index: usize,
+    ) -> Result<(Station, StationSpans), HullError> {
+        let table = self.table(
+            item,
+            &format!("stations, entry {index}"),
+            "a table: write each station as [[stations]]",
+        )?;
+        let mut spans = StationSpans {
+            table: Some(item.span()),
+            ..StationSpans::default()
+        };
+        let mut station = Station::default();
+        // The name first: every other message names the station.
+        if let Some(value) = table.get("name") {
+            let what = format!("station index {index}, name");
+            station.name = Some(self.string(value, &what)?.to_owned());
+            spans.name = Some(value.span());
+        }
+        let label = station_label(station.name.as_deref(), index);
+        let prefix = format!("{label}, ");
+        let mut x = None;
+        let mut points = None;
+        for (key, value) in in_source_order(table) {
+            let name = key.get_ref().as_ref();
+            let what = format!("{label}, {name}");
+            match name {
+                "name" => {}
+                "x" => {
+                    x = Some(self.number(value, &what)?);
+                    spans.x = Some(value.span());
+                }
+                "points" => {
+                    let (p, s) = self.pairs(value, &label, "point")?;
+                    points = Some(p);
+                    spans.points = Some(value.span());
+                    spans.point = s;
+                }
+                "knuckles" => {
+                    let (k, s) = self.counts(value, &what)?;
+                    station.knuckles = k;
+                    spans.knuckles = Some(value.span());
+                    spans.knuckle = s;
+                }
+                "fit" => {
+                    let t = self.table(
+                        value,
+                        &what,
+                        "a table of fit settings, e.g. fit = { control_points = 10 }",
+                    )?;
+                    station.fit = self.fit(t, &what, &prefix, &mut spans.fit)?;
+                }
+                "control" => {
+                    let (c, s) = self.pairs(value, &label, "control point")?;
+                    station.control = Some(c);
+                    spans.control = Some(value.span());
+                    spans.control_point = s;
+                }
+                "control_pieces" => {
+                    let (c, _) = self.counts(value, &what)?;
+                    station.control_pieces = Some(c);
+                    spans.control_pieces = Some(value.span());
+                }
+                other => return Err(self.unknown_key(key, other, &label, STATION_KEYS)),
+            }
+        }
+        let missing = |key: &str, hint: &str| HullError::Invalid {
+            at: self.at(item),
+            what: label.clone(),
+            problem: format!("`{key}` is missing; {hint}"),
+        };
+        station.x = x.ok_or_else(|| {
+            missing(
+                "x",
+                "give the station's position from the AP, e.g. x = 50.0",
+            )
+        })?;
+        station.points = points.ok_or_else(|| {
+            missing(
+                "points",
+                "give the offsets keel to deck, e.g. points = [[0.0, 0.0], [3.2, 2.5]]",
+            )
+        })?;
+        Ok((station, spans))
+    }
+}
+
+/// "a string (\"abc\")", "an array of 3 values", ...: what was found, for messages.
+fn describe(value: &DeValue<'_>) -> String {
+    match value {
+        DeValue::String(s) => format!("a string (\"{s}\")"),
+        DeValue::Integer(_) => "an integer".into(),
+        DeValue::Float(_) => "a float".into(),
+        DeValue::Boolean(b) => format!("a boolean ({b})"),
+        DeValue::Datetime(_) => "a date/time".into(),
+        DeValue::Array(a) => format!("an array of {} value(s)", a.len()),
+        DeValue::Table(_) => "a table".into(),
+    }
+}
+
+/// The valid word closest to `word`, when it is an obvious typo (edit distance ≤ 2, and less
+/// than half the word).
+pub(crate) fn closest<'v>(word: &str, valid: &[&'v str]) -> Option<&'v str> {
+    let word = word.to_lowercase();
+    valid
+        .iter()
+        .map(|v| (edit_distance(&word, v), *v))
+        .filter(|&(d, v)| d <= 2 && 2 * d < v.chars().count().max(word.chars().count()))
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, v)| v)
+}
+
+/// Levenshtein distance, in characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diag = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let sub = diag + usize::from(ca != cb);
+            diag = row[j + 1];
+            row[j + 1] = sub.min(row[j] + 1).min(row[j + 1] + 1);
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edit_distance_and_closest() {
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(closest("knuckels", STATION_KEYS), Some("knuckles"));
+        assert_eq!(closest("Points", STATION_KEYS), Some("points"));
+        assert_eq!(closest("colour", STATION_KEYS), None);
+        // A one-letter key is no typo of another one-letter key.
+        assert_eq!(closest("y", STATION_KEYS), None);
+    }
+
+    #[test]
+    fn numbers_accept_integers_underscores_and_other_radixes() {
+        let text = "name = \"n\"\n[design]\nlpp = 1_000\nbeam = 0x10\ndraft = 2_0.5\n";
+        let (hull, _) = build_hull(text, "t.toml").unwrap();
+        assert_eq!(hull.design.lpp, Some(1000.0));
+        assert_eq!(hull.design.beam, Some(16.0));
+        assert_eq!(hull.design.draft, Some(20.5));
+    }
+
+    #[test]
+    fn huge_literal_is_too_large_not_infinite() {
+        let e = build_hull("[design]\nlpp = 1e400\n", "t.toml").unwrap_err();
+        let msg = e.to_string();
+        assert!(msg.starts_with("t.toml:2:7: [design] lpp: 1e400 is too large"), "{msg}");
+    }
+
+    #[test]
+    fn bom_is_stripped() {
+        let hull = parse_hull("\u{feff}name = \"b\"\n", "t.toml").unwrap();
+        assert_eq!(hull.name, "b");
+    }
+
+    #[test]
+    fn missing_name_gives_default() {
+        let hull = parse_hull("units = \"mm\"\n", "t.toml").unwrap();
+        assert_eq!(hull.name, DEFAULT_HULL_NAME);
+        assert_eq!(hull.units, Units::Millimetre);
+        assert!(hull.stations.is_empty());
+    }
+}

@@ -1,0 +1,192 @@
+//! The text summary of a hull, shared by `hullfit FILE` (without a terminal) and the editor.
+
+use std::fmt::Write as _;
+
+use super::model::{ControlPoints, FitOverrides, FitSettings, Hull};
+use super::validate::warnings;
+
+/// A multi-line summary: name, units, station and point counts, x range, the design
+/// particulars given, the fit defaults in effect, one line per station (index, name, x,
+/// points, knuckles, hand-set control, fit overrides) and any [`warnings`].
+pub fn summary(hull: &Hull) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "{}", hull.name);
+    let _ = writeln!(out, "  units:     {}", hull.units);
+    let _ = write!(
+        out,
+        "  stations:  {}, {} points",
+        hull.stations.len(),
+        hull.point_count()
+    );
+    match hull.x_range() {
+        Some((a, b)) => {
+            let _ = writeln!(out, ", x from {} to {}", num(a), num(b));
+        }
+        None => out.push_str(" (an empty hull: add stations to fit it)\n"),
+    }
+    let d = &hull.design;
+    let design: Vec<String> = [
+        ("lpp", d.lpp),
+        ("beam", d.beam),
+        ("draft", d.draft),
+        ("depth", d.depth),
+    ]
+    .iter()
+    .filter_map(|(k, v)| v.map(|v| format!("{k} {}", num(v))))
+    .chain(d.density.map(|v| format!("density {} t/m³", num(v))))
+    .collect();
+    let _ = writeln!(
+        out,
+        "  design:    {}",
+        if design.is_empty() {
+            "none given".to_owned()
+        } else {
+            design.join(", ")
+        }
+    );
+    let _ = writeln!(
+        out,
+        "  fit:       {}",
+        settings_text(&hull.fit.apply(FitSettings::default()))
+    );
+    if !hull.stations.is_empty() {
+        let name_width = (0..hull.stations.len())
+            .map(|i| hull.station_name(i).chars().count())
+            .max()
+            .unwrap_or(4)
+            .max(4);
+        let _ = writeln!(
+            out,
+            "\n  {:>5}  {:<name_width$}  {:>12}  {:>6}  {:<12}  {:<7}  fit overrides",
+            "index", "name", "x", "points", "knuckles", "control"
+        );
+        for (i, st) in hull.stations.iter().enumerate() {
+            let knuckles = if st.knuckles.is_empty() {
+                "-".to_owned()
+            } else {
+                st.knuckles
+                    .iter()
+                    .map(usize::to_string)
+                    .collect::<Vec<_>>()
+                    .join(",")
+            };
+            let control = match &st.control {
+                Some(c) => format!("yes ({})", c.len()),
+                None => "no".to_owned(),
+            };
+            let overrides = overrides_text(&st.fit);
+            let _ = writeln!(
+                out,
+                "  {i:>5}  {:<name_width$}  {:>12}  {:>6}  {:<12}  {:<7}  {}",
+                hull.station_name(i),
+                num(st.x),
+                st.points.len(),
+                knuckles,
+                control,
+                if overrides.is_empty() { "-" } else { &overrides }
+            );
+        }
+    }
+    let warnings = warnings(hull);
+    if !warnings.is_empty() {
+        out.push_str("\n  warnings:\n");
+        for w in warnings {
+            let _ = writeln!(out, "    {w}");
+        }
+    }
+    out
+}
+
+/// A number as short as it can be shown exactly.
+fn num(v: f64) -> String {
+    format!("{v}")
+}
+
+fn settings_text(s: &FitSettings) -> String {
+    format!(
+        "degree {}, control points {}, tolerance {}, smoothing {}, parameterization {}, knots \
+         {}, reparam iterations {}",
+        s.degree,
+        control_text(s.control_points),
+        s.tolerance,
+        s.smoothing,
+        s.parameterization.as_str(),
+        s.knots.as_str(),
+        s.reparam_iterations
+    )
+}
+
+fn control_text(c: ControlPoints) -> String {
+    match c {
+        ControlPoints::Auto => "auto".to_owned(),
+        ControlPoints::Count(n) => n.to_string(),
+    }
+}
+
+/// `degree=2 control_points=8`: a station's own fit settings.
+fn overrides_text(f: &FitOverrides) -> String {
+    let mut parts = Vec::new();
+    if let Some(d) = f.degree {
+        parts.push(format!("degree={d}"));
+    }
+    if let Some(c) = f.control_points {
+        parts.push(format!("control_points={}", control_text(c)));
+    }
+    if let Some(t) = f.tolerance {
+        parts.push(format!("tolerance={t}"));
+    }
+    if let Some(m) = f.smoothing {
+        parts.push(format!("smoothing={m}"));
+    }
+    if let Some(p) = f.parameterization {
+        parts.push(format!("parameterization={}", p.as_str()));
+    }
+    if let Some(k) = f.knots {
+        parts.push(format!("knots={}", k.as_str()));
+    }
+    if let Some(n) = f.reparam_iterations {
+        parts.push(format!("reparam_iterations={n}"));
+    }
+    parts.join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hull::model::Station;
+
+    #[test]
+    fn summary_lists_everything() {
+        let mut hull = Hull {
+            name: "Test".into(),
+            ..Hull::default()
+        };
+        hull.design.lpp = Some(10.0);
+        hull.fit.degree = Some(2);
+        let mut st = Station::new(0.0, vec![[0.0, 0.0], [1.0, 0.5], [1.0, 1.0]]);
+        st.knuckles = vec![1];
+        st.fit.control_points = Some(ControlPoints::Count(4));
+        hull.stations.push(st);
+        let mut st = Station::new(2.5, vec![[0.0, 0.0], [1.0, 1.0]]);
+        st.name = Some("Mid".into());
+        st.control = Some(vec![[0.0, 0.0], [1.0, 1.0]]);
+        hull.stations.push(st);
+        let s = summary(&hull);
+        assert!(s.starts_with("Test\n  units:     m\n"), "{s}");
+        assert!(s.contains("stations:  2, 5 points, x from 0 to 2.5"), "{s}");
+        assert!(s.contains("design:    lpp 10\n"), "{s}");
+        assert!(s.contains("fit:       degree 2, control points auto"), "{s}");
+        let st0 = s.lines().find(|l| l.contains(" ST0 ")).expect(&s);
+        assert!(st0.contains(" 1 ") && st0.contains("no") && st0.ends_with("control_points=4"));
+        let mid = s.lines().find(|l| l.contains(" Mid ")).expect(&s);
+        assert!(mid.contains("yes (2)") && mid.ends_with('-'), "{mid}");
+    }
+
+    #[test]
+    fn empty_hull_summary_says_so() {
+        let s = summary(&Hull::default());
+        assert!(s.contains("stations:  0, 0 points (an empty hull"), "{s}");
+        assert!(s.contains("design:    none given"));
+        assert!(!s.contains("index"));
+    }
+}

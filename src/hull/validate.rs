@@ -1,0 +1,621 @@
+//! Checks of a hull's values: everything that is well-typed TOML but still not a hull.
+//!
+//! [`super::file::parse_hull`] runs these with the file's spans, so each error names
+//! file:line:column; [`validate`] runs them on a hull built in memory (the editor, the grid
+//! import), naming the station and point only. The first problem found, in file order, is
+//! reported. Things the fitter copes with (a repeated point) are [`warnings`], not errors.
+
+use super::error::{HullError, Location};
+use super::file::{FitSpans, Span, Spans, StationSpans, station_label};
+use super::model::{ControlPoints, Design, FitOverrides, Hull, Station};
+use crate::spline::basis::MAX_DEGREE;
+
+/// Coordinates and lengths larger than this (in hull units) are taken for typing errors.
+pub const MAX_MAGNITUDE: f64 = 1e12;
+
+/// A girth that turns by more than this many degrees between consecutive segments doubles
+/// back on itself.
+pub const DOUBLE_BACK_DEGREES: f64 = 170.0;
+
+/// Points closer than this fraction of the section's bounding-box diagonal count as one point
+/// (as in the fitter).
+const SAME_POINT_RELATIVE: f64 = 1e-12;
+
+/// Checks a hull built in memory; errors name the station and point, with `origin` as the
+/// file.
+pub fn validate(hull: &Hull, origin: &str) -> Result<(), HullError> {
+    check(hull, origin, None)
+}
+
+/// Checks a hull; with `source` (the file's text and the spans of its values) errors also
+/// give line:column.
+pub(crate) fn check(
+    hull: &Hull,
+    origin: &str,
+    source: Option<(&str, &Spans)>,
+) -> Result<(), HullError> {
+    let src = Src { origin, source };
+    let spans = source.map(|(_, s)| s);
+    if let Some(problem) = name_problem(&hull.name) {
+        return Err(src.invalid(spans.and_then(|s| s.name.as_ref()), "name", problem));
+    }
+    check_design(&hull.design, &src, spans)?;
+    check_fit(&hull.fit, "[fit] ", &src, spans.map(|s| &s.fit))?;
+    for (index, station) in hull.stations.iter().enumerate() {
+        let st_spans = spans.and_then(|s| s.stations.get(index));
+        check_station(hull, index, station, &src, st_spans)?;
+    }
+    Ok(())
+}
+
+/// Where the hull came from, for placing errors.
+struct Src<'a> {
+    origin: &'a str,
+    source: Option<(&'a str, &'a Spans)>,
+}
+
+impl Src<'_> {
+    fn at(&self, span: Option<&Span>) -> Location {
+        match (self.source, span) {
+            (Some((text, _)), Some(span)) => Location::at_offset(self.origin, text, span.start),
+            _ => Location::file(self.origin),
+        }
+    }
+
+    fn invalid(&self, span: Option<&Span>, what: impl Into<String>, problem: String) -> HullError {
+        HullError::Invalid {
+            at: self.at(span),
+            what: what.into(),
+            problem,
+        }
+    }
+}
+
+/// The message for a degree outside 1..=7; `shown` is the value as written.
+pub(crate) fn degree_problem(shown: &str) -> String {
+    format!(
+        "degree {shown} is outside 1 to {MAX_DEGREE}; use a degree from 1 to {MAX_DEGREE} \
+         (3, cubic, is usual)"
+    )
+}
+
+/// The message for a control-point count below 2; `shown` is the value as written.
+pub(crate) fn control_points_problem(shown: &str) -> String {
+    format!(
+        "control_points = {shown} is too few; use \"auto\" or an integer ≥ 2 (a curve needs at \
+         least 2 control points)"
+    )
+}
+
+fn name_problem(name: &str) -> Option<String> {
+    name.chars().any(char::is_control).then(|| {
+        "the name contains a control character (a tab, newline, ...); use plain text".to_owned()
+    })
+}
+
+/// Why `v` is not a usable coordinate or length, if it is not.
+fn magnitude_problem(key: &str, v: f64) -> Option<String> {
+    if !v.is_finite() {
+        Some(format!(
+            "{key} = {v} is not a finite number; give a real value (TOML's nan and inf are not \
+             allowed here)"
+        ))
+    } else if v.abs() > MAX_MAGNITUDE {
+        Some(format!(
+            "{key} = {v} is absurdly large (more than {MAX_MAGNITUDE:e} in size); check the \
+             value and the file's units"
+        ))
+    } else {
+        None
+    }
+}
+
+fn check_design(design: &Design, src: &Src<'_>, spans: Option<&Spans>) -> Result<(), HullError> {
+    let entries = [
+        ("lpp", design.lpp, spans.and_then(|s| s.lpp.as_ref())),
+        ("beam", design.beam, spans.and_then(|s| s.beam.as_ref())),
+        ("draft", design.draft, spans.and_then(|s| s.draft.as_ref())),
+        ("depth", design.depth, spans.and_then(|s| s.depth.as_ref())),
+        ("density", design.density, spans.and_then(|s| s.density.as_ref())),
+    ];
+    for (key, value, span) in entries {
+        let Some(v) = value else { continue };
+        let problem = magnitude_problem(key, v).or_else(|| {
+            (v <= 0.0).then(|| {
+                let unit = if key == "density" { "in t/m³" } else { "in the hull's units" };
+                format!("{key} = {v} must be positive; give it {unit}, or leave it out")
+            })
+        });
+        if let Some(problem) = problem {
+            return Err(src.invalid(span, format!("[design] {key}"), problem));
+        }
+    }
+    Ok(())
+}
+
+fn check_fit(
+    fit: &FitOverrides,
+    prefix: &str,
+    src: &Src<'_>,
+    spans: Option<&FitSpans>,
+) -> Result<(), HullError> {
+    if let Some(d) = fit.degree
+        && !(1..=MAX_DEGREE).contains(&d)
+    {
+        let span = spans.and_then(|s| s.degree.as_ref());
+        return Err(src.invalid(span, format!("{prefix}degree"), degree_problem(&d.to_string())));
+    }
+    if let Some(ControlPoints::Count(n)) = fit.control_points
+        && n < 2
+    {
+        let span = spans.and_then(|s| s.control_points.as_ref());
+        return Err(src.invalid(
+            span,
+            format!("{prefix}control_points"),
+            control_points_problem(&n.to_string()),
+        ));
+    }
+    if let Some(t) = fit.tolerance
+        && !(t.is_finite() && t > 0.0)
+    {
+        let span = spans.and_then(|s| s.tolerance.as_ref());
+        return Err(src.invalid(
+            span,
+            format!("{prefix}tolerance"),
+            format!(
+                "tolerance = {t} must be a positive number; it is the largest point error \
+                 allowed, relative to the section's size (e.g. 5e-4)"
+            ),
+        ));
+    }
+    if let Some(mu) = fit.smoothing
+        && !(mu.is_finite() && mu >= 0.0)
+    {
+        let span = spans.and_then(|s| s.smoothing.as_ref());
+        return Err(src.invalid(
+            span,
+            format!("{prefix}smoothing"),
+            format!(
+                "smoothing = {mu} must be a number ≥ 0; it weighs the fairness penalty (0 = \
+                 none, e.g. 1e-4)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+fn check_station(
+    hull: &Hull,
+    index: usize,
+    station: &Station,
+    src: &Src<'_>,
+    spans: Option<&StationSpans>,
+) -> Result<(), HullError> {
+    let label = station_label(station.name.as_deref(), index);
+    let table = spans.and_then(|s| s.table.as_ref());
+    if let Some(name) = &station.name {
+        let problem = if name.trim().is_empty() {
+            Some(format!(
+                "the name is empty; give a name, or leave `name` out for the default \"ST{index}\""
+            ))
+        } else {
+            name_problem(name)
+        };
+        if let Some(problem) = problem {
+            let span = spans.and_then(|s| s.name.as_ref()).or(table);
+            return Err(src.invalid(span, format!("{label}, name"), problem));
+        }
+    }
+
+    let x_span = spans.and_then(|s| s.x.as_ref()).or(table);
+    if let Some(problem) = magnitude_problem("x", station.x) {
+        return Err(src.invalid(x_span, format!("{label}, x"), problem));
+    }
+    if index > 0 {
+        let prev = &hull.stations[index - 1];
+        let prev_label = station_label(prev.name.as_deref(), index - 1);
+        // A non-finite previous x was reported at that station already.
+        if station.x == prev.x {
+            return Err(src.invalid(
+                x_span,
+                format!("{label}, x"),
+                format!(
+                    "x = {} is the same as for the station before it, {prev_label}; two \
+                     stations cannot be at one position: merge them or move one",
+                    station.x
+                ),
+            ));
+        }
+        if station.x < prev.x {
+            return Err(src.invalid(
+                x_span,
+                format!("{label}, x"),
+                format!(
+                    "x = {} comes after {prev_label} at x = {}; stations must be in ascending \
+                     x (from the AP forward): reorder the [[stations]] tables",
+                    station.x, prev.x
+                ),
+            ));
+        }
+    }
+
+    let point_span = |k: usize| {
+        spans
+            .and_then(|s| s.point.get(k).or(s.points.as_ref()))
+            .or(table)
+    };
+    for (k, p) in station.points.iter().enumerate() {
+        let what = format!("{label}, point {k}");
+        let problem = magnitude_problem("y", p[0])
+            .or_else(|| magnitude_problem("z", p[1]))
+            .or_else(|| {
+                (p[0] < 0.0).then(|| {
+                    format!(
+                        "half-breadth y = {} is negative; half-breadths are measured from the \
+                         centreline and must be ≥ 0",
+                        p[0]
+                    )
+                })
+            });
+        if let Some(problem) = problem {
+            return Err(src.invalid(point_span(k), what, problem));
+        }
+    }
+    let points_span = spans.and_then(|s| s.points.as_ref()).or(table);
+    let tol = SAME_POINT_RELATIVE * diagonal(&station.points);
+    let distinct = distinct_points(&station.points, tol);
+    if distinct.len() < 2 {
+        let problem = match station.points.len() {
+            0 => "the station has no points; give at least 2 offsets [y, z], keel to deck"
+                .to_owned(),
+            n => format!(
+                "the station has {n} point(s) but only {} distinct one(s); a section needs at \
+                 least 2 different points [y, z]",
+                distinct.len()
+            ),
+        };
+        return Err(src.invalid(points_span, format!("{label}, points"), problem));
+    }
+    check_double_back(&station.points, &distinct, &label, src, &point_span)?;
+    check_knuckles(station, &label, tol, src, spans, points_span)?;
+    check_fit(
+        &station.fit,
+        &format!("{label}, fit."),
+        src,
+        spans.map(|s| &s.fit),
+    )?;
+    check_control(station, &label, src, spans, table)
+}
+
+/// Indices of the points that differ (by more than `tol`) from the point before them; the
+/// first point always counts.
+fn distinct_points(points: &[[f64; 2]], tol: f64) -> Vec<usize> {
+    let mut out: Vec<usize> = Vec::with_capacity(points.len());
+    for (k, p) in points.iter().enumerate() {
+        match out.last() {
+            Some(&j) if dist(points[j], *p) <= tol => {}
+            _ => out.push(k),
+        }
+    }
+    out
+}
+
+fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+fn diagonal(points: &[[f64; 2]]) -> f64 {
+    let mut lo = [f64::INFINITY; 2];
+    let mut hi = [f64::NEG_INFINITY; 2];
+    for p in points {
+        for c in 0..2 {
+            lo[c] = lo[c].min(p[c]);
+            hi[c] = hi[c].max(p[c]);
+        }
+    }
+    if points.is_empty() {
+        0.0
+    } else {
+        (hi[0] - lo[0]).hypot(hi[1] - lo[1])
+    }
+}
+
+fn check_double_back<'s>(
+    points: &[[f64; 2]],
+    distinct: &[usize],
+    label: &str,
+    src: &Src<'_>,
+    point_span: &dyn Fn(usize) -> Option<&'s Span>,
+) -> Result<(), HullError> {
+    let limit = DOUBLE_BACK_DEGREES.to_radians().cos();
+    for w in distinct.windows(3) {
+        let (a, b, c) = (points[w[0]], points[w[1]], points[w[2]]);
+        let d1 = [b[0] - a[0], b[1] - a[1]];
+        let d2 = [c[0] - b[0], c[1] - b[1]];
+        let cos = (d1[0] * d2[0] + d1[1] * d2[1]) / (dist(a, b) * dist(b, c));
+        if cos < limit {
+            let turn = cos.clamp(-1.0, 1.0).acos().to_degrees();
+            return Err(src.invalid(
+                point_span(w[1]),
+                format!("{label}, point {}", w[1]),
+                format!(
+                    "points {},{},{} of the station double back (the girth turns by {turn:.1}° \
+                     at point {}); points must run keel to deck along the girth: check their \
+                     order",
+                    w[0], w[1], w[2], w[1]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn check_knuckles(
+    station: &Station,
+    label: &str,
+    tol: f64,
+    src: &Src<'_>,
+    spans: Option<&StationSpans>,
+    points_span: Option<&Span>,
+) -> Result<(), HullError> {
+    let n = station.points.len();
+    let span = |j: usize| {
+        spans
+            .and_then(|s| s.knuckle.get(j).or(s.knuckles.as_ref()))
+            .or(points_span)
+    };
+    let mut prev: Option<usize> = None;
+    for (j, &k) in station.knuckles.iter().enumerate() {
+        let what = format!("{label}, knuckles");
+        let problem = if k >= n {
+            Some(format!(
+                "knuckle {k} is out of range: the station has {n} points (indices 0 to {}); a \
+                 knuckle is the index of an interior point",
+                n - 1
+            ))
+        } else if n < 3 {
+            Some(format!(
+                "knuckle {k}: the station has only {n} points, so no interior point can be a \
+                 knuckle; add points or remove the knuckle"
+            ))
+        } else if k == 0 || k == n - 1 {
+            Some(format!(
+                "knuckle {k} is on an end point; a knuckle must be an interior point (1 to {}): \
+                 the ends are always corners of the section",
+                n - 2
+            ))
+        } else {
+            match prev {
+                Some(p) if p == k => Some(format!(
+                    "knuckle {k} is listed twice; list each knuckle once"
+                )),
+                Some(p) if p > k => Some(format!(
+                    "knuckle {k} comes after {p}; list knuckles in ascending order"
+                )),
+                _ => None,
+            }
+        };
+        if let Some(problem) = problem {
+            return Err(src.invalid(span(j), what, problem));
+        }
+        prev = Some(k);
+    }
+    // Every piece between knuckles needs a curve of its own.
+    let mut bounds = Vec::with_capacity(station.knuckles.len() + 2);
+    bounds.push(0);
+    bounds.extend_from_slice(&station.knuckles);
+    bounds.push(n - 1);
+    for (j, w) in bounds.windows(2).enumerate() {
+        let piece = &station.points[w[0]..=w[1]];
+        if distinct_points(piece, tol).len() < 2 {
+            return Err(src.invalid(
+                span(j.min(station.knuckles.len().saturating_sub(1))),
+                format!("{label}, knuckles"),
+                format!(
+                    "the piece from point {} to point {} has all its points in one place; \
+                     every piece between knuckles needs 2 different points: remove a knuckle \
+                     or a repeated point",
+                    w[0], w[1]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn check_control(
+    station: &Station,
+    label: &str,
+    src: &Src<'_>,
+    spans: Option<&StationSpans>,
+    table: Option<&Span>,
+) -> Result<(), HullError> {
+    let pieces_span = spans.and_then(|s| s.control_pieces.as_ref()).or(table);
+    let control_span = spans.and_then(|s| s.control.as_ref()).or(table);
+    let Some(control) = &station.control else {
+        if station.control_pieces.is_some() {
+            return Err(src.invalid(
+                pieces_span,
+                format!("{label}, control_pieces"),
+                "control_pieces is given without control; it splits hand-set control points \
+                 among knuckle pieces: add `control` or remove `control_pieces`"
+                    .to_owned(),
+            ));
+        }
+        return Ok(());
+    };
+    for (k, p) in control.iter().enumerate() {
+        if let Some(problem) = magnitude_problem("y", p[0]).or_else(|| magnitude_problem("z", p[1]))
+        {
+            let span = spans
+                .and_then(|s| s.control_point.get(k))
+                .or(control_span);
+            return Err(src.invalid(span, format!("{label}, control point {k}"), problem));
+        }
+    }
+    if control.len() < 2 {
+        return Err(src.invalid(
+            control_span,
+            format!("{label}, control"),
+            format!(
+                "{} hand-set control point(s) are too few; a curve needs at least 2",
+                control.len()
+            ),
+        ));
+    }
+    let pieces = station.knuckles.len() + 1;
+    match &station.control_pieces {
+        None if pieces > 1 => Err(src.invalid(
+            control_span,
+            format!("{label}, control"),
+            format!(
+                "the station has {} knuckle(s), so its hand-set control points belong to {pieces} \
+                 pieces; say how many go to each piece, keel to deck, with control_pieces = \
+                 [..] ({pieces} counts summing to {})",
+                pieces - 1,
+                control.len()
+            ),
+        )),
+        None => Ok(()),
+        Some(counts) => {
+            let what = format!("{label}, control_pieces");
+            if counts.len() != pieces {
+                return Err(src.invalid(
+                    pieces_span,
+                    what,
+                    format!(
+                        "{} count(s) given, but the station has {pieces} piece(s) ({} \
+                         knuckle(s) + 1); give one count per piece",
+                        counts.len(),
+                        pieces - 1
+                    ),
+                ));
+            }
+            if let Some((j, &c)) = counts.iter().enumerate().find(|&(_, &c)| c < 2) {
+                return Err(src.invalid(
+                    pieces_span,
+                    what,
+                    format!("piece {j} has {c} control point(s); each piece needs at least 2"),
+                ));
+            }
+            let sum: usize = counts.iter().sum();
+            if sum != control.len() {
+                return Err(src.invalid(
+                    pieces_span,
+                    what,
+                    format!(
+                        "the counts sum to {sum}, but there are {} control points; make them \
+                         add up",
+                        control.len()
+                    ),
+                ));
+            }
+            Ok(())
+        }
+    }
+}
+
+/// Things the fitter copes with but that are likely slips: repeated points, duplicate station
+/// names, a draft above the depth. One message per finding, naming the station and point.
+pub fn warnings(hull: &Hull) -> Vec<String> {
+    let mut out = Vec::new();
+    for (index, station) in hull.stations.iter().enumerate() {
+        let label = station_label(station.name.as_deref(), index);
+        for (k, w) in station.points.windows(2).enumerate() {
+            if w[0] == w[1] {
+                out.push(format!(
+                    "{label}, point {}: the same as point {k}; the fit merges them (remove one)",
+                    k + 1
+                ));
+            }
+        }
+        if let Some(j) = (0..index).find(|&j| hull.station_name(j) == hull.station_name(index)) {
+            out.push(format!(
+                "{label}: the same name as station index {j}; give stations distinct names"
+            ));
+        }
+    }
+    if let (Some(draft), Some(depth)) = (hull.design.draft, hull.design.depth)
+        && draft > depth
+    {
+        out.push(format!(
+            "[design]: draft {draft} is above the depth {depth}; check both"
+        ));
+    }
+    out
+}
+
+impl Hull {
+    /// Checks that the hull has the 1 station that fitting needs; `origin` names the file.
+    pub fn ready_for_fit(&self, origin: &str) -> Result<(), HullError> {
+        self.require_stations(origin, 1, "fitting")
+    }
+
+    /// Checks that the hull has the 2 stations that lofting, hydrostatics and export need;
+    /// `origin` names the file.
+    pub fn ready_for_loft(&self, origin: &str) -> Result<(), HullError> {
+        self.require_stations(origin, 2, "lofting (hydrostatics, export)")
+    }
+
+    fn require_stations(&self, origin: &str, needed: usize, purpose: &str) -> Result<(), HullError> {
+        if self.stations.len() >= needed {
+            Ok(())
+        } else {
+            Err(HullError::TooFewStations {
+                file: origin.to_owned(),
+                found: self.stations.len(),
+                needed,
+                purpose: purpose.to_owned(),
+            })
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn in_memory_errors_name_station_and_point() {
+        let mut hull = Hull::default();
+        hull.stations.push(Station::new(0.0, vec![[0.0, 0.0], [1.0, 1.0]]));
+        hull.stations.push(Station::new(5.0, vec![[0.0, 0.0], [-0.5, 1.0]]));
+        let msg = validate(&hull, "mem").unwrap_err().to_string();
+        assert!(
+            msg.starts_with("mem: station \"ST1\" (index 1), point 1: half-breadth y = -0.5"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn ready_for_counts_stations() {
+        let mut hull = Hull::default();
+        let e = hull.ready_for_fit("h.toml").unwrap_err();
+        assert!(!e.is_io());
+        assert!(e.to_string().contains("0 station(s), but fitting needs at least 1"));
+        hull.stations.push(Station::new(0.0, vec![[0.0, 0.0], [1.0, 1.0]]));
+        assert!(hull.ready_for_fit("h.toml").is_ok());
+        let msg = hull.ready_for_loft("h.toml").unwrap_err().to_string();
+        assert!(msg.contains("needs at least 2"), "{msg}");
+    }
+
+    #[test]
+    fn warnings_find_repeats_and_names() {
+        let mut hull = Hull::default();
+        hull.stations.push(Station::new(0.0, vec![[0.0, 0.0], [0.0, 0.0], [1.0, 1.0]]));
+        let mut named = Station::new(1.0, vec![[0.0, 0.0], [1.0, 1.0]]);
+        named.name = Some("ST0".into());
+        hull.stations.push(named);
+        let w = warnings(&hull);
+        assert_eq!(w.len(), 2, "{w:?}");
+        assert!(w[0].starts_with("station \"ST0\" (index 0), point 1: the same as point 0"));
+        assert!(w[1].contains("the same name as station index 0"));
+        assert!(validate(&hull, "mem").is_ok());
+    }
+
+    #[test]
+    fn distinct_points_skip_repeats() {
+        let pts = [[0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [1.0, 0.0], [1.0, 1.0]];
+        assert_eq!(distinct_points(&pts, 0.0), vec![0, 2, 4]);
+    }
+}
