@@ -161,7 +161,11 @@ fn empty_hull_parses_but_is_not_ready_for_fitting() {
     let hull = parse_hull("name = \"New\"\n", "new.toml").unwrap();
     assert!(hull.stations.is_empty());
     let e = hull.ready_for_fit("new.toml").unwrap_err().to_string();
-    assert_msg(&e, "new.toml: the hull has 0 station(s), but fitting needs at least 1", &[]);
+    assert_msg(
+        &e,
+        "new.toml: the hull has 0 station(s), but fitting needs at least 1",
+        &[],
+    );
     let one = parse_hull(
         "[[stations]]\nx = 0\npoints = [[0, 0], [1, 1]]\n",
         "one.toml",
@@ -174,7 +178,11 @@ fn empty_hull_parses_but_is_not_ready_for_fitting() {
 #[test]
 fn malformed_toml_is_placed() {
     let msg = err("name = \"x\"\npoints = [[1, 2],\n");
-    assert_msg(&msg, "t.toml:2:18: invalid TOML: unclosed array", &["fix the syntax"]);
+    assert_msg(
+        &msg,
+        "t.toml:2:18: invalid TOML: unclosed array",
+        &["fix the syntax"],
+    );
     let msg = err("name = \"x\"\nname = \"y\"\n");
     assert_msg(&msg, "t.toml:2:1: invalid TOML: duplicate key", &[]);
 }
@@ -196,7 +204,11 @@ fn unknown_keys_name_the_key_and_suggest() {
         &[],
     );
     let msg = err("[fit]\ndegre = 3\n");
-    assert_msg(&msg, "t.toml:2:1: unknown key `degre` in [fit]; did you mean `degree`?", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:2:1: unknown key `degre` in [fit]; did you mean `degree`?",
+        &[],
+    );
     let msg = err("[design]\nwidth = 3\n");
     assert_msg(
         &msg,
@@ -236,19 +248,37 @@ fn wrong_types_are_placed() {
         &["found 1 value(s)"],
     );
     let msg = err(&one_station("x = 1\npoints = [[0, \"a\"], [1, 1]]\n"));
-    assert_msg(&msg, "t.toml:4:15: station \"ST0\" (index 0), point 0, z: expected a number", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:4:15: station \"ST0\" (index 0), point 0, z: expected a number",
+        &[],
+    );
     let msg = err("name = 5\n");
-    assert_msg(&msg, "t.toml:1:8: name: expected a string", &["found an integer"]);
+    assert_msg(
+        &msg,
+        "t.toml:1:8: name: expected a string",
+        &["found an integer"],
+    );
     let msg = err("[stations]\nx = 1\n");
-    assert_msg(&msg, "t.toml:1:1: stations: expected an array of tables", &["[[stations]]"]);
-    let msg = err(&one_station("x = 1\npoints = [[0, 0], [1, 1]]\nknuckles = [1.0]\n"));
+    assert_msg(
+        &msg,
+        "t.toml:1:1: stations: expected an array of tables",
+        &["[[stations]]"],
+    );
+    let msg = err(&one_station(
+        "x = 1\npoints = [[0, 0], [1, 1]]\nknuckles = [1.0]\n",
+    ));
     assert_msg(
         &msg,
         "t.toml:5:13: station \"ST0\" (index 0), knuckles, entry 0: expected an integer",
         &["without a decimal point"],
     );
     let msg = err("[fit]\ncontrol_points = 2.5\n");
-    assert_msg(&msg, "t.toml:2:18: [fit] control_points: expected \"auto\" or an integer", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:2:18: [fit] control_points: expected \"auto\" or an integer",
+        &[],
+    );
 }
 
 #[test]
@@ -262,17 +292,31 @@ fn non_finite_and_absurd_numbers_are_refused() {
         );
     }
     let msg = err(&one_station("x = nan\npoints = [[0, 0], [1, 1]]\n"));
-    assert_msg(&msg, "t.toml:3:5: station \"ST0\" (index 0), x: x = NaN is not a finite", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:3:5: station \"ST0\" (index 0), x: x = NaN is not a finite",
+        &[],
+    );
     let msg = err(&one_station("x = 1\npoints = [[0, 0], [1, -inf]]\n"));
-    assert_msg(&msg, "t.toml:4:19: station \"ST0\" (index 0), point 1: z = -inf is not a finite", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:4:19: station \"ST0\" (index 0), point 1: z = -inf is not a finite",
+        &[],
+    );
     let msg = err(&one_station("x = 1\npoints = [[0, 0], [1e13, 1]]\n"));
     assert_msg(
         &msg,
         "t.toml:4:19: station \"ST0\" (index 0), point 1: y = 10000000000000 is absurdly large",
         &["units"],
     );
-    let msg = err(&one_station("x = 1\npoints = [[0, 0], [1, 1]]\ncontrol = [[0, 0], [nan, 1]]\n"));
-    assert_msg(&msg, "t.toml:5:20: station \"ST0\" (index 0), control point 1: y = NaN", &[]);
+    let msg = err(&one_station(
+        "x = 1\npoints = [[0, 0], [1, 1]]\ncontrol = [[0, 0], [nan, 1]]\n",
+    ));
+    assert_msg(
+        &msg,
+        "t.toml:5:20: station \"ST0\" (index 0), control point 1: y = NaN",
+        &[],
+    );
 }
 
 #[test]
@@ -304,9 +348,17 @@ fn points_are_checked() {
         &["at least 2 different points"],
     );
     let msg = err(&one_station("x = 1\npoints = [[1, 1]]\n"));
-    assert_msg(&msg, "t.toml:4:10: station \"ST0\" (index 0), points: the station has 1 point(s)", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:4:10: station \"ST0\" (index 0), points: the station has 1 point(s)",
+        &[],
+    );
     let msg = err(&one_station("x = 1\npoints = []\n"));
-    assert_msg(&msg, "t.toml:4:10: station \"ST0\" (index 0), points: the station has no points", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:4:10: station \"ST0\" (index 0), points: the station has no points",
+        &[],
+    );
     let msg = err(&one_station(
         "name = \"ST3\"\nx = 1\npoints = [[0, 0], [1, 1], [2, 2], [3, 3], [-0.2, 4]]\n",
     ));
@@ -316,7 +368,9 @@ fn points_are_checked() {
         &[],
     );
     // A girth that reverses: points 1, 2, 3 turn by 180°.
-    let msg = err(&one_station("x = 1\npoints = [[0, 0], [1, 1], [2, 2], [1.5, 1.5], [3, 4]]\n"));
+    let msg = err(&one_station(
+        "x = 1\npoints = [[0, 0], [1, 1], [2, 2], [1.5, 1.5], [3, 4]]\n",
+    ));
     assert_msg(
         &msg,
         "t.toml:4:27: station \"ST0\" (index 0), point 2: points 1,2,3 of the station double back",
@@ -332,48 +386,93 @@ fn points_are_checked() {
     let w = warnings(&hull);
     assert_eq!(w.len(), 1, "{w:?}");
     assert!(w[0].starts_with("station \"ST0\" (index 0), point 2: the same as point 1"));
-    let msg = err(&one_station("x = 1\npoints = [[0, 0], [1, 1], [1, 1], [0.5, 0.5]]\n"));
-    assert_msg(&msg, "t.toml:4:19: station \"ST0\" (index 0), point 1: points 0,1,3 of the station double back", &[]);
+    let msg = err(&one_station(
+        "x = 1\npoints = [[0, 0], [1, 1], [1, 1], [0.5, 0.5]]\n",
+    ));
+    assert_msg(
+        &msg,
+        "t.toml:4:19: station \"ST0\" (index 0), point 1: points 0,1,3 of the station double back",
+        &[],
+    );
 }
 
 #[test]
 fn missing_keys_are_named() {
     let msg = err(&one_station("points = [[0, 0], [1, 1]]\n"));
-    assert_msg(&msg, "t.toml:2:1: station \"ST0\" (index 0): `x` is missing", &["x = 50.0"]);
+    assert_msg(
+        &msg,
+        "t.toml:2:1: station \"ST0\" (index 0): `x` is missing",
+        &["x = 50.0"],
+    );
     let msg = err(&one_station("x = 0\n"));
-    assert_msg(&msg, "t.toml:2:1: station \"ST0\" (index 0): `points` is missing", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:2:1: station \"ST0\" (index 0): `points` is missing",
+        &[],
+    );
 }
 
 #[test]
 fn knuckles_are_checked() {
     let base = "x = 1\npoints = [[0, 0], [1, 1], [2, 1.5], [2, 3]]\n";
     let cases = [
-        ("[4]", "t.toml:5:13: station \"ST0\" (index 0), knuckles: knuckle 4 is out of range: the station has 4 points (indices 0 to 3)"),
-        ("[0]", "t.toml:5:13: station \"ST0\" (index 0), knuckles: knuckle 0 is on an end point"),
-        ("[3]", "t.toml:5:13: station \"ST0\" (index 0), knuckles: knuckle 3 is on an end point"),
-        ("[1, 1]", "t.toml:5:16: station \"ST0\" (index 0), knuckles: knuckle 1 is listed twice"),
-        ("[2, 1]", "t.toml:5:16: station \"ST0\" (index 0), knuckles: knuckle 1 comes after 2; list knuckles in ascending order"),
+        (
+            "[4]",
+            "t.toml:5:13: station \"ST0\" (index 0), knuckles: knuckle 4 is out of range: the station has 4 points (indices 0 to 3)",
+        ),
+        (
+            "[0]",
+            "t.toml:5:13: station \"ST0\" (index 0), knuckles: knuckle 0 is on an end point",
+        ),
+        (
+            "[3]",
+            "t.toml:5:13: station \"ST0\" (index 0), knuckles: knuckle 3 is on an end point",
+        ),
+        (
+            "[1, 1]",
+            "t.toml:5:16: station \"ST0\" (index 0), knuckles: knuckle 1 is listed twice",
+        ),
+        (
+            "[2, 1]",
+            "t.toml:5:16: station \"ST0\" (index 0), knuckles: knuckle 1 comes after 2; list knuckles in ascending order",
+        ),
     ];
     for (knuckles, expected) in cases {
         let msg = err(&one_station(&format!("{base}knuckles = {knuckles}\n")));
         assert_msg(&msg, expected, &[]);
     }
-    let msg = err(&one_station("x = 1\npoints = [[0, 0], [1, 1], [1, 1], [2, 3]]\nknuckles = [1, 2]\n"));
+    let msg = err(&one_station(
+        "x = 1\npoints = [[0, 0], [1, 1], [1, 1], [2, 3]]\nknuckles = [1, 2]\n",
+    ));
     assert_msg(
         &msg,
         "t.toml:5:",
         &["knuckles: the piece from point 1 to point 2 has all its points in one place"],
     );
-    let msg = err(&one_station("x = 1\npoints = [[0, 0], [1, 1]]\nknuckles = [-1]\n"));
-    assert_msg(&msg, "t.toml:5:13: station \"ST0\" (index 0), knuckles, entry 0: -1 is not a valid count", &[]);
-    let ok = parse_hull(&one_station(&format!("{base}knuckles = [1, 2]\n")), "t.toml").unwrap();
+    let msg = err(&one_station(
+        "x = 1\npoints = [[0, 0], [1, 1]]\nknuckles = [-1]\n",
+    ));
+    assert_msg(
+        &msg,
+        "t.toml:5:13: station \"ST0\" (index 0), knuckles, entry 0: -1 is not a valid count",
+        &[],
+    );
+    let ok = parse_hull(
+        &one_station(&format!("{base}knuckles = [1, 2]\n")),
+        "t.toml",
+    )
+    .unwrap();
     assert_eq!(ok.stations[0].knuckles, vec![1, 2]);
 }
 
 #[test]
 fn spellings_are_checked() {
     let msg = err("units = \"cm\"\n");
-    assert_msg(&msg, "t.toml:1:9: units: unknown unit \"cm\"; use \"m\"", &["\"mm\" or \"ft\""]);
+    assert_msg(
+        &msg,
+        "t.toml:1:9: units: unknown unit \"cm\"; use \"m\"",
+        &["\"mm\" or \"ft\""],
+    );
     let msg = err("[fit]\nparameterization = \"centripedal\"\n");
     assert_msg(
         &msg,
@@ -387,37 +486,89 @@ fn spellings_are_checked() {
         &[],
     );
     let msg = err("[fit]\ncontrol_points = \"many\"\n");
-    assert_msg(&msg, "t.toml:2:18: [fit] control_points: expected \"auto\" or an integer ≥ 2, found a string (\"many\")", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:2:18: [fit] control_points: expected \"auto\" or an integer ≥ 2, found a string (\"many\")",
+        &[],
+    );
 }
 
 #[test]
 fn fit_settings_are_checked() {
     for (setting, expected) in [
-        ("degree = 0", "t.toml:2:10: [fit] degree: degree 0 is outside 1 to 7"),
-        ("degree = 8", "t.toml:2:10: [fit] degree: degree 8 is outside 1 to 7"),
-        ("degree = -1", "t.toml:2:10: [fit] degree: degree -1 is outside 1 to 7"),
-        ("control_points = 1", "t.toml:2:18: [fit] control_points: control_points = 1 is too few"),
-        ("control_points = -3", "t.toml:2:18: [fit] control_points: control_points = -3 is too few"),
-        ("tolerance = 0", "t.toml:2:13: [fit] tolerance: tolerance = 0 must be a positive number"),
-        ("tolerance = nan", "t.toml:2:13: [fit] tolerance: tolerance = NaN must be a positive"),
-        ("smoothing = -1e-4", "t.toml:2:13: [fit] smoothing: smoothing = -0.0001 must be a number ≥ 0"),
-        ("smoothing = inf", "t.toml:2:13: [fit] smoothing: smoothing = inf must be a number ≥ 0"),
-        ("reparam_iterations = -2", "t.toml:2:22: [fit] reparam_iterations: -2 is not a valid count"),
+        (
+            "degree = 0",
+            "t.toml:2:10: [fit] degree: degree 0 is outside 1 to 7",
+        ),
+        (
+            "degree = 8",
+            "t.toml:2:10: [fit] degree: degree 8 is outside 1 to 7",
+        ),
+        (
+            "degree = -1",
+            "t.toml:2:10: [fit] degree: degree -1 is outside 1 to 7",
+        ),
+        (
+            "control_points = 1",
+            "t.toml:2:18: [fit] control_points: control_points = 1 is too few",
+        ),
+        (
+            "control_points = -3",
+            "t.toml:2:18: [fit] control_points: control_points = -3 is too few",
+        ),
+        (
+            "tolerance = 0",
+            "t.toml:2:13: [fit] tolerance: tolerance = 0 must be a positive number",
+        ),
+        (
+            "tolerance = nan",
+            "t.toml:2:13: [fit] tolerance: tolerance = NaN must be a positive",
+        ),
+        (
+            "smoothing = -1e-4",
+            "t.toml:2:13: [fit] smoothing: smoothing = -0.0001 must be a number ≥ 0",
+        ),
+        (
+            "smoothing = inf",
+            "t.toml:2:13: [fit] smoothing: smoothing = inf must be a number ≥ 0",
+        ),
+        (
+            "reparam_iterations = -2",
+            "t.toml:2:22: [fit] reparam_iterations: -2 is not a valid count",
+        ),
     ] {
         assert_msg(&err(&format!("[fit]\n{setting}\n")), expected, &[]);
     }
-    let msg = err(&one_station("x = 1\npoints = [[0, 0], [1, 1]]\nfit = { degree = 9 }\n"));
-    assert_msg(&msg, "t.toml:5:18: station \"ST0\" (index 0), fit.degree: degree 9 is outside 1 to 7", &[]);
+    let msg = err(&one_station(
+        "x = 1\npoints = [[0, 0], [1, 1]]\nfit = { degree = 9 }\n",
+    ));
+    assert_msg(
+        &msg,
+        "t.toml:5:18: station \"ST0\" (index 0), fit.degree: degree 9 is outside 1 to 7",
+        &[],
+    );
     let msg = err(&one_station("x = 1\npoints = [[0, 0], [1, 1]]\nfit = 3\n"));
-    assert_msg(&msg, "t.toml:5:7: station \"ST0\" (index 0), fit: expected a table of fit settings", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:5:7: station \"ST0\" (index 0), fit: expected a table of fit settings",
+        &[],
+    );
 }
 
 #[test]
 fn design_values_are_checked() {
     let msg = err("[design]\nbeam = -10\n");
-    assert_msg(&msg, "t.toml:2:8: [design] beam: beam = -10 must be positive", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:2:8: [design] beam: beam = -10 must be positive",
+        &[],
+    );
     let msg = err("[design]\ndensity = 0\n");
-    assert_msg(&msg, "t.toml:2:11: [design] density: density = 0 must be positive", &["t/m³"]);
+    assert_msg(
+        &msg,
+        "t.toml:2:11: [design] density: density = 0 must be positive",
+        &["t/m³"],
+    );
 }
 
 #[test]
@@ -448,11 +599,19 @@ fn hand_set_control_points_are_checked() {
     let msg = err(&one_station(&format!(
         "{pts}knuckles = [2]\ncontrol = [[0, 0], [1, 1], [2, 1.5], [2, 3]]\ncontrol_pieces = [2, 3]\n"
     )));
-    assert_msg(&msg, "t.toml:7:18: station \"ST0\" (index 0), control_pieces: the counts sum to 5, but there are 4", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:7:18: station \"ST0\" (index 0), control_pieces: the counts sum to 5, but there are 4",
+        &[],
+    );
     let msg = err(&one_station(&format!(
         "{pts}knuckles = [2]\ncontrol = [[0, 0], [1, 1], [2, 1.5], [2, 3]]\ncontrol_pieces = [1, 3]\n"
     )));
-    assert_msg(&msg, "t.toml:7:18: station \"ST0\" (index 0), control_pieces: piece 0 has 1 control point(s)", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:7:18: station \"ST0\" (index 0), control_pieces: piece 0 has 1 control point(s)",
+        &[],
+    );
     let msg = err(&one_station(&format!("{pts}control_pieces = [2, 2]\n")));
     assert_msg(
         &msg,
@@ -469,23 +628,37 @@ fn hand_set_control_points_are_checked() {
     assert_eq!(ok.stations[0].control_pieces, Some(vec![2, 2]));
     // Unclamped knots need control points beyond the centreline: negative y is allowed there.
     assert!(
-        parse_hull(&one_station(&format!("{pts}control = [[-0.5, 0], [1, 1], [2, 3]]\n")), "t")
-            .is_ok()
+        parse_hull(
+            &one_station(&format!("{pts}control = [[-0.5, 0], [1, 1], [2, 3]]\n")),
+            "t"
+        )
+        .is_ok()
     );
 }
 
 #[test]
 fn names_are_checked() {
-    let msg = err(&one_station("name = \"  \"\nx = 1\npoints = [[0, 0], [1, 1]]\n"));
-    assert_msg(&msg, "t.toml:3:8: station \"  \" (index 0), name: the name is empty", &[]);
+    let msg = err(&one_station(
+        "name = \"  \"\nx = 1\npoints = [[0, 0], [1, 1]]\n",
+    ));
+    assert_msg(
+        &msg,
+        "t.toml:3:8: station \"  \" (index 0), name: the name is empty",
+        &[],
+    );
     let msg = err("name = \"a\\nb\"\n");
-    assert_msg(&msg, "t.toml:1:8: name: the name contains a control character", &[]);
+    assert_msg(
+        &msg,
+        "t.toml:1:8: name: the name contains a control character",
+        &[],
+    );
 }
 
 #[test]
 fn in_memory_hulls_are_validated_without_lines() {
     let mut hull = Hull::default();
-    hull.stations.push(Station::new(0.0, vec![[0.0, 0.0], [1.0, 1.0]]));
+    hull.stations
+        .push(Station::new(0.0, vec![[0.0, 0.0], [1.0, 1.0]]));
     let mut bad = Station::new(1.0, vec![[0.0, 0.0], [1.0, 1.0]]);
     bad.knuckles = vec![1];
     hull.stations.push(bad);
@@ -503,7 +676,10 @@ fn load_errors_distinguish_io_from_data() {
     let missing = dir.path().join("missing.toml");
     let e = load_hull(&missing).unwrap_err();
     assert!(e.is_io(), "{e}");
-    assert!(e.to_string().contains("missing.toml: cannot open the file"), "{e}");
+    assert!(
+        e.to_string().contains("missing.toml: cannot open the file"),
+        "{e}"
+    );
 
     let big = dir.path().join("big.toml");
     let f = fs::File::create(&big).unwrap();
@@ -511,16 +687,29 @@ fn load_errors_distinguish_io_from_data() {
     drop(f);
     let e = load_hull(&big).unwrap_err();
     assert!(matches!(e, HullError::TooLarge { .. }) && !e.is_io(), "{e}");
-    assert!(e.to_string().contains("more than the limit of 52428800 bytes"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("more than the limit of 52428800 bytes"),
+        "{e}"
+    );
 
     let latin1 = dir.path().join("latin1.toml");
     fs::write(&latin1, b"name = \"ok\"\n# caf\xe9\n").unwrap();
     let e = load_hull(&latin1).unwrap_err();
     assert!(!e.is_io());
-    assert!(e.to_string().ends_with("latin1.toml:2:6: the file is not valid UTF-8 text; save it with UTF-8 encoding"), "{e}");
+    assert!(
+        e.to_string().ends_with(
+            "latin1.toml:2:6: the file is not valid UTF-8 text; save it with UTF-8 encoding"
+        ),
+        "{e}"
+    );
 
     let bom = dir.path().join("bom.toml");
-    fs::write(&bom, "\u{feff}name = \"B\"\r\n[[stations]]\r\nx = 1\r\npoints = [[0, 0], [1, 1]]\r\n").unwrap();
+    fs::write(
+        &bom,
+        "\u{feff}name = \"B\"\r\n[[stations]]\r\nx = 1\r\npoints = [[0, 0], [1, 1]]\r\n",
+    )
+    .unwrap();
     assert_eq!(load_hull(&bom).unwrap().name, "B");
 }
 
@@ -539,9 +728,15 @@ fn save_writes_a_backup_and_keeps_comments() {
     hull.stations[1].points.push([1.0, 2.0]);
     save_hull(&path, &hull, Some(original)).unwrap();
     let saved = fs::read_to_string(&path).unwrap();
-    assert!(saved.starts_with("# A hull drawn for the test\n# second line\nname = \"Ship\""), "{saved}");
+    assert!(
+        saved.starts_with("# A hull drawn for the test\n# second line\nname = \"Ship\""),
+        "{saved}"
+    );
     assert!(saved.contains("# the length\nlpp = 10.5 # m\n"), "{saved}");
-    assert!(saved.contains("degree = 3 # cubic\nsmoothing = 0.0\n"), "{saved}");
+    assert!(
+        saved.contains("degree = 3 # cubic\nsmoothing = 0.0\n"),
+        "{saved}"
+    );
     assert_eq!(load_hull(&path).unwrap(), hull);
     let bak = dir.path().join("ship.toml.bak");
     assert_eq!(fs::read_to_string(&bak).unwrap(), original);
@@ -600,7 +795,11 @@ fn failed_save_leaves_the_original_untouched() {
     fs::set_permissions(&sub, fs::Permissions::from_mode(0o755)).unwrap();
     let e = result.unwrap_err();
     assert!(e.is_io(), "{e}");
-    assert!(e.to_string().contains("cannot create a temporary file next to it"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("cannot create a temporary file next to it"),
+        "{e}"
+    );
     assert_eq!(fs::read_to_string(&path).unwrap(), original);
     assert_eq!(fs::read_dir(&sub).unwrap().count(), 1);
 }
@@ -621,7 +820,15 @@ fn failed_backup_leaves_the_original_untouched() {
     };
     let e = save_hull(&path, &hull, None).unwrap_err();
     assert!(e.is_io(), "{e}");
-    assert!(e.to_string().contains("hull.toml.bak: cannot write the backup copy"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("hull.toml.bak: cannot write the backup copy"),
+        "{e}"
+    );
     assert_eq!(fs::read_to_string(&path).unwrap(), original);
-    assert_eq!(fs::read_dir(dir.path()).unwrap().count(), 2, "temporary files left behind");
+    assert_eq!(
+        fs::read_dir(dir.path()).unwrap().count(),
+        2,
+        "temporary files left behind"
+    );
 }

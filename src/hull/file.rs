@@ -214,7 +214,10 @@ const STATION_KEYS: &[&str] = &[
 /// A table's entries in the order they appear in the file (the map itself is sorted by key).
 fn in_source_order<'t, 'i>(
     table: &'t DeTable<'i>,
-) -> Vec<(&'t Spanned<std::borrow::Cow<'i, str>>, &'t Spanned<DeValue<'i>>)> {
+) -> Vec<(
+    &'t Spanned<std::borrow::Cow<'i, str>>,
+    &'t Spanned<DeValue<'i>>,
+)> {
     let mut entries: Vec<_> = table.iter().collect();
     entries.sort_by_key(|(k, _)| k.span().start);
     entries
@@ -266,7 +269,10 @@ impl Cx<'_> {
         valid: &[&str],
     ) -> HullError {
         let hint = match closest(name, valid) {
-            Some(best) => format!("did you mean `{best}`? (valid keys here: {})", valid.join(", ")),
+            Some(best) => format!(
+                "did you mean `{best}`? (valid keys here: {})",
+                valid.join(", ")
+            ),
             None => format!(
                 "valid keys here are: {}; remove or rename it",
                 valid.join(", ")
@@ -292,7 +298,11 @@ impl Cx<'_> {
         }
     }
 
-    fn string<'v>(&self, value: &'v Spanned<DeValue<'_>>, what: &str) -> Result<&'v str, HullError> {
+    fn string<'v>(
+        &self,
+        value: &'v Spanned<DeValue<'_>>,
+        what: &str,
+    ) -> Result<&'v str, HullError> {
         match value.get_ref() {
             DeValue::String(s) => Ok(s.as_ref()),
             other => Err(self.wrong_type(value, what, "a string in double quotes", other)),
@@ -426,11 +436,7 @@ impl Cx<'_> {
         Ok((out, spans))
     }
 
-    fn design(
-        &self,
-        value: &Spanned<DeValue<'_>>,
-        spans: &mut Spans,
-    ) -> Result<Design, HullError> {
+    fn design(&self, value: &Spanned<DeValue<'_>>, spans: &mut Spans) -> Result<Design, HullError> {
         let table = self.table(value, "[design]", "a table: write it as [design]")?;
         let mut design = Design::default();
         for (key, value) in in_source_order(table) {
@@ -486,9 +492,7 @@ impl Cx<'_> {
                             let n = self.count(value, &what).map_err(|_| HullError::Invalid {
                                 at: self.at(value),
                                 what: what.clone(),
-                                problem: validate::control_points_problem(
-                                    &self.text[value.span()],
-                                ),
+                                problem: validate::control_points_problem(&self.text[value.span()]),
                             })?;
                             ControlPoints::Count(n)
                         }
@@ -554,7 +558,9 @@ impl Cx<'_> {
                 .collect::<Vec<_>>()
                 .join(", ");
             let problem = match closest(s, valid) {
-                Some(best) => format!("unknown value \"{s}\"; did you mean \"{best}\"? (one of {list})"),
+                Some(best) => {
+                    format!("unknown value \"{s}\"; did you mean \"{best}\"? (one of {list})")
+                }
                 None => format!("unknown value \"{s}\"; use one of {list}"),
             };
             HullError::Invalid {
@@ -695,7 +701,9 @@ fn edit_distance(a: &str, b: &str) -> usize {
     for i in 1..=a.len() {
         for j in 1..=b.len() {
             let cost = usize::from(a[i - 1] != b[j - 1]);
-            let mut best = (d[i - 1][j] + 1).min(d[i][j - 1] + 1).min(d[i - 1][j - 1] + cost);
+            let mut best = (d[i - 1][j] + 1)
+                .min(d[i][j - 1] + 1)
+                .min(d[i - 1][j - 1] + cost);
             if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
                 best = best.min(d[i - 2][j - 2] + 1);
             }
@@ -734,7 +742,10 @@ mod tests {
     fn huge_literal_is_too_large_not_infinite() {
         let e = build_hull("[design]\nlpp = 1e400\n", "t.toml").unwrap_err();
         let msg = e.to_string();
-        assert!(msg.starts_with("t.toml:2:7: [design] lpp: 1e400 is too large"), "{msg}");
+        assert!(
+            msg.starts_with("t.toml:2:7: [design] lpp: 1e400 is too large"),
+            "{msg}"
+        );
     }
 
     #[test]

@@ -170,9 +170,7 @@ pub fn import_offsets(
     if body.is_empty() {
         return Err(fail(
             String::new(),
-            format!(
-                "the table has a header row but no rows below it; add one row per {row_axis}"
-            ),
+            format!("the table has a header row but no rows below it; add one row per {row_axis}"),
         ));
     }
     let mut parser = Cells {
@@ -188,14 +186,22 @@ pub fn import_offsets(
                 format!("the header cell is empty; every column needs its {header_axis}"),
             ));
         }
-        head.push(parser.number(cell).map_err(|p| fail(place, format!("{header_axis} {p}")))?);
+        head.push(
+            parser
+                .number(cell)
+                .map_err(|p| fail(place, format!("{header_axis} {p}")))?,
+        );
     }
     let mut labels = Vec::with_capacity(body.len());
     // grid[r][j]: the half-breadth in body row r, header column j + 1.
     let mut grid: Vec<Vec<Option<f64>>> = Vec::with_capacity(body.len());
     for row in body {
         let n = row.cells.len();
-        let filled = row.cells.iter().rposition(|c| !c.is_empty()).map_or(0, |i| i + 1);
+        let filled = row
+            .cells
+            .iter()
+            .rposition(|c| !c.is_empty())
+            .map_or(0, |i| i + 1);
         if n < width || filled > width {
             let count = if n < width { n } else { filled };
             return Err(fail(
@@ -273,7 +279,11 @@ pub fn import_offsets(
             format!(
                 "the table has {} station(s); a hull needs at least 2 (one per {})",
                 xs.len(),
-                if layout == Layout::Transposed { "row" } else { "column" }
+                if layout == Layout::Transposed {
+                    "row"
+                } else {
+                    "column"
+                }
             ),
         ));
     }

@@ -83,7 +83,11 @@ pub fn summary(hull: &Hull) -> String {
                 st.points.len(),
                 knuckles,
                 control,
-                if overrides.is_empty() { "-" } else { &overrides }
+                if overrides.is_empty() {
+                    "-"
+                } else {
+                    &overrides
+                }
             );
         }
     }
@@ -175,7 +179,10 @@ mod tests {
         assert!(s.starts_with("Test\n  units:     m\n"), "{s}");
         assert!(s.contains("stations:  2, 5 points, x from 0 to 2.5"), "{s}");
         assert!(s.contains("design:    lpp 10\n"), "{s}");
-        assert!(s.contains("fit:       degree 2, control points auto"), "{s}");
+        assert!(
+            s.contains("fit:       degree 2, control points auto"),
+            "{s}"
+        );
         let st0 = s.lines().find(|l| l.contains(" ST0 ")).expect(&s);
         assert!(st0.contains(" 1 ") && st0.contains("no") && st0.ends_with("control_points=4"));
         let mid = s.lines().find(|l| l.contains(" Mid ")).expect(&s);

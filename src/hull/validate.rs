@@ -116,13 +116,21 @@ fn check_design(design: &Design, src: &Src<'_>, spans: Option<&Spans>) -> Result
         ("beam", design.beam, spans.and_then(|s| s.beam.as_ref())),
         ("draft", design.draft, spans.and_then(|s| s.draft.as_ref())),
         ("depth", design.depth, spans.and_then(|s| s.depth.as_ref())),
-        ("density", design.density, spans.and_then(|s| s.density.as_ref())),
+        (
+            "density",
+            design.density,
+            spans.and_then(|s| s.density.as_ref()),
+        ),
     ];
     for (key, value, span) in entries {
         let Some(v) = value else { continue };
         let problem = magnitude_problem(key, v).or_else(|| {
             (v <= 0.0).then(|| {
-                let unit = if key == "density" { "in t/m³" } else { "in the hull's units" };
+                let unit = if key == "density" {
+                    "in t/m³"
+                } else {
+                    "in the hull's units"
+                };
                 format!("{key} = {v} must be positive; give it {unit}, or leave it out")
             })
         });
@@ -143,7 +151,11 @@ fn check_fit(
         && !(1..=MAX_DEGREE).contains(&d)
     {
         let span = spans.and_then(|s| s.degree.as_ref());
-        return Err(src.invalid(span, format!("{prefix}degree"), degree_problem(&d.to_string())));
+        return Err(src.invalid(
+            span,
+            format!("{prefix}degree"),
+            degree_problem(&d.to_string()),
+        ));
     }
     if let Some(ControlPoints::Count(n)) = fit.control_points
         && n < 2
@@ -266,8 +278,9 @@ fn check_station(
     let distinct = distinct_points(&station.points, tol);
     if distinct.len() < 2 {
         let problem = match station.points.len() {
-            0 => "the station has no points; give at least 2 offsets [y, z], keel to deck"
-                .to_owned(),
+            0 => {
+                "the station has no points; give at least 2 offsets [y, z], keel to deck".to_owned()
+            }
             n => format!(
                 "the station has {n} point(s) but only {} distinct one(s); a section needs at \
                  least 2 different points [y, z]",
@@ -447,9 +460,7 @@ fn check_control(
     for (k, p) in control.iter().enumerate() {
         if let Some(problem) = magnitude_problem("y", p[0]).or_else(|| magnitude_problem("z", p[1]))
         {
-            let span = spans
-                .and_then(|s| s.control_point.get(k))
-                .or(control_span);
+            let span = spans.and_then(|s| s.control_point.get(k)).or(control_span);
             return Err(src.invalid(span, format!("{label}, control point {k}"), problem));
         }
     }
@@ -557,7 +568,12 @@ impl Hull {
         self.require_stations(origin, 2, "lofting (hydrostatics, export)")
     }
 
-    fn require_stations(&self, origin: &str, needed: usize, purpose: &str) -> Result<(), HullError> {
+    fn require_stations(
+        &self,
+        origin: &str,
+        needed: usize,
+        purpose: &str,
+    ) -> Result<(), HullError> {
         if self.stations.len() >= needed {
             Ok(())
         } else {
@@ -578,8 +594,10 @@ mod tests {
     #[test]
     fn in_memory_errors_name_station_and_point() {
         let mut hull = Hull::default();
-        hull.stations.push(Station::new(0.0, vec![[0.0, 0.0], [1.0, 1.0]]));
-        hull.stations.push(Station::new(5.0, vec![[0.0, 0.0], [-0.5, 1.0]]));
+        hull.stations
+            .push(Station::new(0.0, vec![[0.0, 0.0], [1.0, 1.0]]));
+        hull.stations
+            .push(Station::new(5.0, vec![[0.0, 0.0], [-0.5, 1.0]]));
         let msg = validate(&hull, "mem").unwrap_err().to_string();
         assert!(
             msg.starts_with("mem: station \"ST1\" (index 1), point 1: half-breadth y = -0.5"),
@@ -592,8 +610,12 @@ mod tests {
         let mut hull = Hull::default();
         let e = hull.ready_for_fit("h.toml").unwrap_err();
         assert!(!e.is_io());
-        assert!(e.to_string().contains("0 station(s), but fitting needs at least 1"));
-        hull.stations.push(Station::new(0.0, vec![[0.0, 0.0], [1.0, 1.0]]));
+        assert!(
+            e.to_string()
+                .contains("0 station(s), but fitting needs at least 1")
+        );
+        hull.stations
+            .push(Station::new(0.0, vec![[0.0, 0.0], [1.0, 1.0]]));
         assert!(hull.ready_for_fit("h.toml").is_ok());
         let msg = hull.ready_for_loft("h.toml").unwrap_err().to_string();
         assert!(msg.contains("needs at least 2"), "{msg}");
@@ -602,7 +624,8 @@ mod tests {
     #[test]
     fn warnings_find_repeats_and_names() {
         let mut hull = Hull::default();
-        hull.stations.push(Station::new(0.0, vec![[0.0, 0.0], [0.0, 0.0], [1.0, 1.0]]));
+        hull.stations
+            .push(Station::new(0.0, vec![[0.0, 0.0], [0.0, 0.0], [1.0, 1.0]]));
         let mut named = Station::new(1.0, vec![[0.0, 0.0], [1.0, 1.0]]);
         named.name = Some("ST0".into());
         hull.stations.push(named);

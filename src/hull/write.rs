@@ -238,7 +238,9 @@ fn sync_table(root: &mut Table, name: &str, entries: &[(&str, Option<String>)]) 
         root.remove(name);
         return Some(());
     }
-    let item = root.entry(name).or_insert_with(|| Item::Table(Table::new()));
+    let item = root
+        .entry(name)
+        .or_insert_with(|| Item::Table(Table::new()));
     if !item.is_table() {
         *item = Item::Table(Table::new());
     }
@@ -282,8 +284,8 @@ pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), HullError> {
     };
     let previous = fs::metadata(&target).ok().filter(|m| m.is_file());
 
-    let (tmp, mut file) =
-        create_temp(&dir, file_name).map_err(|e| HullError::io(path, "create a temporary file next to it", e))?;
+    let (tmp, mut file) = create_temp(&dir, file_name)
+        .map_err(|e| HullError::io(path, "create a temporary file next to it", e))?;
     let written = file
         .write_all(bytes)
         .and_then(|()| file.sync_all())
