@@ -832,3 +832,29 @@ fn failed_backup_leaves_the_original_untouched() {
         "temporary files left behind"
     );
 }
+
+#[test]
+fn the_documented_example_is_valid() {
+    let doc = include_str!("../docs/hull-format.md");
+    let start = doc.find("```toml\n").expect("a toml block") + "```toml\n".len();
+    let end = start + doc[start..].find("```").expect("its end");
+    let hull = parse_hull(&doc[start..end], "hull-format.md").unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(hull.name, "Wigley hull");
+    assert_eq!(hull.stations[0].knuckles, vec![2]);
+    assert_eq!(
+        hull.fit_settings(0).control_points,
+        ControlPoints::Count(10)
+    );
+}
+
+#[test]
+fn every_sample_station_can_be_fitted() {
+    for name in SAMPLES {
+        let hull = load_hull(&sample_path(name)).unwrap();
+        for (i, st) in hull.stations.iter().enumerate() {
+            let fit = hullfit::spline::fit_section(&st.points, &st.knuckles, &hull.fit_settings(i))
+                .unwrap_or_else(|e| panic!("{name}, {}: {e}", hull.station_name(i)));
+            assert!(fit.area >= 0.0, "{name}, {}", hull.station_name(i));
+        }
+    }
+}

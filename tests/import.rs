@@ -177,3 +177,27 @@ fn errors_name_row_and_column() {
         );
     }
 }
+
+#[test]
+fn the_documented_examples_give_the_documented_hull() {
+    let doc = include_str!("../docs/import.md");
+    let blocks: Vec<&str> = doc
+        .split("```csv\n")
+        .skip(1)
+        .map(|b| &b[..b.find("```").expect("block end")])
+        .collect();
+    assert_eq!(blocks.len(), 2);
+    let classic = import(blocks[0]);
+    let transposed = import(blocks[1]);
+    assert_eq!(classic.layout, Layout::Classic);
+    assert_eq!(transposed.layout, Layout::Transposed);
+    assert_eq!(classic.hull, transposed.hull);
+    assert_eq!(
+        classic.hull.stations[1].points,
+        vec![[0.0, 0.0], [0.5, 0.0], [1.5, 1.0], [2.0, 2.0]]
+    );
+    assert_eq!(
+        classic.hull.stations[0].points,
+        vec![[0.0, 1.0], [0.2, 1.0], [0.5, 2.0]]
+    );
+}

@@ -103,7 +103,7 @@ pub enum HullError {
         at: Location,
         /// The key as written.
         key: String,
-        /// The table it is in, e.g. "the top level", "[fit]", "station \"ST3\" (index 3)".
+        /// The table it is in, e.g. "the top level", "`[fit]`", "station \"ST3\" (index 3)".
         table: String,
         /// A suggestion: the closest valid key, or the list of valid keys.
         hint: String,

@@ -3,7 +3,7 @@
 //! The TOML is parsed into a spanned tree (`toml::de::DeTable`) and walked by hand rather than
 //! through serde, so that unknown keys, wrong types and bad values can each be reported with
 //! the exact place, the station and point, and a hint. The walk records the spans of the
-//! values that [`super::validate`] checks afterwards.
+//! values that [`mod@super::validate`] checks afterwards.
 
 use std::io::Read;
 use std::ops::Range;

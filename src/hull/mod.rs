@@ -3,7 +3,7 @@
 //!
 //! The usual calls: [`load_hull`] / [`parse_hull`] to read (validated), [`save_hull`] to write
 //! atomically, [`validate()`] after editing in memory, [`import_offsets`] for a CSV table of
-//! offsets, [`summary`] for the text overview.
+//! offsets, [`summary()`] for the text overview.
 
 pub mod error;
 pub mod file;

@@ -1,7 +1,7 @@
 //! The in-memory hull: what a hull file says, after parsing and validation.
 //!
 //! Everything here is plain data. Parsing lives in [`super::file`], writing in
-//! [`super::write`], checks in [`super::validate`]; the geometry is computed elsewhere from
+//! [`super::write`], checks in [`mod@super::validate`]; the geometry is computed elsewhere from
 //! these values.
 
 use std::fmt;
