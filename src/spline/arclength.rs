@@ -10,7 +10,7 @@ const TABLE_ACCURACY: f64 = 1e-14;
 /// Cumulative arc length of a curve at the start of each Bézier segment.
 #[derive(Debug, Clone)]
 pub struct ArcTable {
-    /// cumulative[i] is the length from the curve's start to the start of segment i;
+    /// `cumulative[i]` is the length from the curve's start to the start of segment i;
     /// the last entry is the total length.
     cumulative: Vec<f64>,
 }

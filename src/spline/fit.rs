@@ -827,10 +827,10 @@ fn fit_run(
                 smoothing: 0.0,
                 ..*settings
             };
-            let area_ref = start_fit(q, degree, points, &interpolating, None)
+            let interpolant = start_fit(q, degree, points, &interpolating, None)
                 .ok()
-                .filter(|f| f.max_error() <= 1e-9 * diag)
-                .map(|f| f.curve.area());
+                .filter(|f| f.max_error() <= 1e-9 * diag);
+            let area_ref = interpolant.as_ref().map(|f| f.curve.area());
             let area_allowance =
                 area_ref.map(|a| settings.tolerance * (a.abs() + 1e-3 * diag * diag));
             let passes = |f: &PieceFit| {
@@ -896,8 +896,22 @@ fn fit_run(
                 )?;
                 finish(&mut fit, q);
                 let count = fit.curve.control().len();
-                if passes(&fit) || count >= points {
+                if passes(&fit) {
                     return Ok(fit);
+                }
+                if count >= points {
+                    // Even one control point per point misses the tolerance with the
+                    // smoothing: "up to interpolation" ends at the interpolating curve.
+                    return Ok(match interpolant {
+                        Some(mut exact) => {
+                            notes.push(format!(
+                                "{label}no smoothed fit meets the tolerance: the points are interpolated"
+                            ));
+                            finish(&mut exact, q);
+                            exact
+                        }
+                        None => fit,
+                    });
                 }
                 fit = start_fit(q, degree, count + 1, settings, Some(&fit.params))?;
             }
