@@ -306,7 +306,7 @@ fn non_finite_and_absurd_numbers_are_refused() {
     let msg = err(&one_station("x = 1\npoints = [[0, 0], [1e13, 1]]\n"));
     assert_msg(
         &msg,
-        "t.toml:4:19: station \"ST0\" (index 0), point 1: y = 10000000000000 is absurdly large",
+        "t.toml:4:19: station \"ST0\" (index 0), point 1: y = 1e13 is absurdly large",
         &["units"],
     );
     let msg = err(&one_station(

@@ -102,7 +102,7 @@ fn magnitude_problem(key: &str, v: f64) -> Option<String> {
         ))
     } else if v.abs() > MAX_MAGNITUDE {
         Some(format!(
-            "{key} = {v} is absurdly large (more than {MAX_MAGNITUDE:e} in size); check the \
+            "{key} = {v:e} is absurdly large (more than {MAX_MAGNITUDE:e} in size); check the \
              value and the file's units"
         ))
     } else {
@@ -333,6 +333,10 @@ fn diagonal(points: &[[f64; 2]]) -> f64 {
     }
 }
 
+/// A turn sharper than this at two neighbouring points, in opposite directions, is a
+/// zig-zag of the girth.
+const ZIGZAG_DEGREES: f64 = 90.0;
+
 fn check_double_back<'s>(
     points: &[[f64; 2]],
     distinct: &[usize],
@@ -341,11 +345,32 @@ fn check_double_back<'s>(
     point_span: &dyn Fn(usize) -> Option<&'s Span>,
 ) -> Result<(), HullError> {
     let limit = DOUBLE_BACK_DEGREES.to_radians().cos();
+    // The signed turn at the previous point, for the zig-zag check.
+    let mut previous_turn: Option<f64> = None;
     for w in distinct.windows(3) {
         let (a, b, c) = (points[w[0]], points[w[1]], points[w[2]]);
         let d1 = [b[0] - a[0], b[1] - a[1]];
         let d2 = [c[0] - b[0], c[1] - b[1]];
         let cos = (d1[0] * d2[0] + d1[1] * d2[1]) / (dist(a, b) * dist(b, c));
+        let turn = (d1[0] * d2[1] - d1[1] * d2[0])
+            .atan2(d1[0] * d2[0] + d1[1] * d2[1])
+            .to_degrees();
+        // Two sharp turns in opposite directions at neighbouring points: no section does
+        // that, but rows with y and z swapped or a point typed into the wrong row do.
+        if let Some(prev) = previous_turn {
+            if prev.abs() > ZIGZAG_DEGREES && turn.abs() > ZIGZAG_DEGREES && prev * turn < 0.0 {
+                return Err(src.invalid(
+                    point_span(w[1]),
+                    format!("{label}, point {}", w[1]),
+                    format!(
+                        "the girth zig-zags at points {} and {} (turns of {prev:.0}° and then {turn:.0}°); \
+                         check the order of the points and that no y and z are swapped",
+                        w[0], w[1]
+                    ),
+                ));
+            }
+        }
+        previous_turn = Some(turn);
         if cos < limit {
             let turn = cos.clamp(-1.0, 1.0).acos().to_degrees();
             return Err(src.invalid(
