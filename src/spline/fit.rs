@@ -319,8 +319,15 @@ fn well_supported(u: &[f64], knots: &[f64], degree: usize, count: usize) -> bool
 /// suit the knots.
 const MAX_BULGE: f64 = 0.25;
 
+/// Between consecutive points, a sound curve is at most this many times longer than their
+/// chord. (A quarter circle sampled only at its ends is 1.11 times its chord.) A longer one
+/// loops, often at a weakly held end of an unclamped curve.
+const MAX_ARC_PER_CHORD: f64 = 1.2;
+
 /// True when the curve stays near the points' polyline between every pair of consecutive
-/// points (tested half-way between their parameters u), as a fair curve through them does.
+/// points (at their parameters u), as a fair curve through them does: half-way between them
+/// it is within [`MAX_BULGE`] of the chord, and its length there is within
+/// [`MAX_ARC_PER_CHORD`] of the chord's.
 fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
     for (w, uw) in q.windows(2).zip(u.windows(2)) {
         let (a, b) = (w[0], w[1]);
@@ -336,6 +343,15 @@ fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
         if off[0] * off[0] + off[1] * off[1] > MAX_BULGE * MAX_BULGE * len2 {
             return false;
         }
+        // A rough length is enough to tell a loop from a fair arc.
+        let (lo, hi) = (uw[0].min(uw[1]), uw[0].max(uw[1]));
+        let arc = super::gauss::integrate(4, lo, hi, |t| {
+            let [_, d1, _] = curve.derivs(t);
+            (d1[0] * d1[0] + d1[1] * d1[1]).sqrt()
+        });
+        if arc * arc > MAX_ARC_PER_CHORD * MAX_ARC_PER_CHORD * len2 {
+            return false;
+        }
     }
     true
 }
@@ -343,8 +359,8 @@ fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
 /// The first least-squares curve of a fit: with the settings' parameterization, moved towards
 /// uniform spacing (in quarter steps) only as far as needed for a sound system: every control
 /// point supported by its own point (Schoenberg–Whitney, with a margin) and a curve that
-/// stays near the points' polyline. Unevenly spaced points with uniform knots otherwise leave knot spans
-/// without points. Returns the curve, its parameters and the blend weight used (0 = as set).
+/// stays near the points' polyline. Unevenly spaced points with uniform knots otherwise
+/// leave knot spans without points. Returns the curve, its parameters and the blend weight used (0 = as set).
 fn first_fit(
     q: &[Vec2],
     settings: &FitSettings,
