@@ -10,6 +10,7 @@
 
 pub mod cli;
 pub mod fitted;
+pub mod fsutil;
 pub mod hull;
 pub mod shapes;
 pub mod spline;

@@ -4,15 +4,14 @@
 //! gives back exactly the same numbers; integer-valued floats keep their `.0` (`50.0`).
 
 use std::fmt::Write as _;
-use std::fs::{self, File, OpenOptions};
-use std::io::{self, Write as _};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use toml_edit::{DocumentMut, Item, Table, Value};
 
 use super::error::HullError;
 use super::file::{build_hull, strip_bom};
 use super::model::{ControlPoints, Design, FitOverrides, Hull, Station};
+use crate::fsutil;
 
 /// The TOML text of a hull: `name`, `units`, `[design]` and `[fit]` (when anything is set),
 /// then one `[[stations]]` table per station with one `[y, z]` point per line.
@@ -36,7 +35,8 @@ pub fn save_hull(path: &Path, hull: &Hull, original_text: Option<&str>) -> Resul
     let text = original_text
         .and_then(|original| merged_text(original, hull))
         .unwrap_or_else(|| to_toml_string(hull));
-    write_atomic(path, text.as_bytes())
+    fsutil::write_atomic(path, text.as_bytes(), true)
+        .map_err(|e| HullError::io(&e.path, e.action, e.source))
 }
 
 /// `v` as a TOML float that reads back as exactly `v`.
@@ -263,98 +263,6 @@ fn sync_table(root: &mut Table, name: &str, entries: &[(&str, Option<String>)]) 
         }
     }
     Some(())
-}
-
-/// Writes `bytes` to `path` atomically (temporary file, fsync, rename), keeping the previous
-/// version as `path.bak`. A symbolic link is followed, so the file it points to is replaced.
-pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), HullError> {
-    let target = match fs::symlink_metadata(path) {
-        Ok(meta) if meta.file_type().is_symlink() => {
-            fs::canonicalize(path).map_err(|e| HullError::io(path, "follow the link", e))?
-        }
-        _ => path.to_path_buf(),
-    };
-    let dir = match target.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let Some(file_name) = target.file_name() else {
-        let e = io::Error::new(io::ErrorKind::InvalidInput, "not a file name");
-        return Err(HullError::io(path, "write the file", e));
-    };
-    let previous = fs::metadata(&target).ok().filter(|m| m.is_file());
-
-    let (tmp, mut file) = create_temp(&dir, file_name)
-        .map_err(|e| HullError::io(path, "create a temporary file next to it", e))?;
-    let written = file
-        .write_all(bytes)
-        .and_then(|()| file.sync_all())
-        .map_err(|e| HullError::io(&tmp, "write the temporary file", e));
-    drop(file);
-    let result = written
-        .and_then(|()| {
-            let Some(meta) = &previous else { return Ok(()) };
-            // Keep the old file's permissions; not being able to is no reason to fail.
-            let _ = fs::set_permissions(&tmp, meta.permissions());
-            let mut bak = file_name.to_os_string();
-            bak.push(".bak");
-            backup(&target, &dir.join(bak), &dir)
-        })
-        .and_then(|()| {
-            fs::rename(&tmp, &target).map_err(|e| HullError::io(path, "replace the file", e))
-        });
-    if result.is_err() {
-        let _ = fs::remove_file(&tmp);
-        return result;
-    }
-    sync_dir(&dir);
-    Ok(())
-}
-
-/// Copies `from` to `bak` through a synced temporary file, so that `bak` is always whole.
-fn backup(from: &Path, bak: &Path, dir: &Path) -> Result<(), HullError> {
-    let name = bak.file_name().unwrap_or(bak.as_os_str());
-    let (tmp, mut file) =
-        create_temp(dir, name).map_err(|e| HullError::io(bak, "create the backup copy", e))?;
-    let copied = File::open(from)
-        .and_then(|mut src| io::copy(&mut src, &mut file))
-        .and_then(|_| file.sync_all())
-        .and_then(|()| {
-            if let Ok(meta) = fs::metadata(from) {
-                let _ = fs::set_permissions(&tmp, meta.permissions());
-            }
-            fs::rename(&tmp, bak)
-        });
-    if let Err(e) = copied {
-        let _ = fs::remove_file(&tmp);
-        return Err(HullError::io(bak, "write the backup copy", e));
-    }
-    Ok(())
-}
-
-/// A new file `.NAME.PID.N.tmp` in `dir`.
-fn create_temp(dir: &Path, name: &std::ffi::OsStr) -> io::Result<(PathBuf, File)> {
-    let pid = std::process::id();
-    let mut last = None;
-    for n in 0..100 {
-        let mut tmp_name = std::ffi::OsString::from(".");
-        tmp_name.push(name);
-        tmp_name.push(format!(".{pid}.{n}.tmp"));
-        let tmp = dir.join(tmp_name);
-        match OpenOptions::new().write(true).create_new(true).open(&tmp) {
-            Ok(file) => return Ok((tmp, file)),
-            Err(e) if e.kind() == io::ErrorKind::AlreadyExists => last = Some(e),
-            Err(e) => return Err(e),
-        }
-    }
-    Err(last.unwrap_or_else(|| io::Error::other("no free temporary file name")))
-}
-
-/// Makes the rename durable where the platform allows syncing a directory.
-fn sync_dir(dir: &Path) {
-    if let Ok(d) = File::open(dir) {
-        let _ = d.sync_all();
-    }
 }
 
 #[cfg(test)]
