@@ -319,8 +319,15 @@ fn well_supported(u: &[f64], knots: &[f64], degree: usize, count: usize) -> bool
 /// suit the knots.
 const MAX_BULGE: f64 = 0.25;
 
+/// Between consecutive points, a sound curve is at most this many times longer than their
+/// chord. (A quarter circle sampled only at its ends is 1.11 times its chord.) A longer one
+/// loops, often at a weakly held end of an unclamped curve.
+const MAX_ARC_PER_CHORD: f64 = 1.2;
+
 /// True when the curve stays near the points' polyline between every pair of consecutive
-/// points (tested half-way between their parameters u), as a fair curve through them does.
+/// points (at their parameters u), as a fair curve through them does: half-way between them
+/// it is within [`MAX_BULGE`] of the chord, and its length there is within
+/// [`MAX_ARC_PER_CHORD`] of the chord's.
 fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
     for (w, uw) in q.windows(2).zip(u.windows(2)) {
         let (a, b) = (w[0], w[1]);
@@ -336,6 +343,15 @@ fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
         if off[0] * off[0] + off[1] * off[1] > MAX_BULGE * MAX_BULGE * len2 {
             return false;
         }
+        // A rough length is enough to tell a loop from a fair arc.
+        let (lo, hi) = (uw[0].min(uw[1]), uw[0].max(uw[1]));
+        let arc = super::gauss::integrate(4, lo, hi, |t| {
+            let [_, d1, _] = curve.derivs(t);
+            (d1[0] * d1[0] + d1[1] * d1[1]).sqrt()
+        });
+        if arc * arc > MAX_ARC_PER_CHORD * MAX_ARC_PER_CHORD * len2 {
+            return false;
+        }
     }
     true
 }
@@ -343,8 +359,8 @@ fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
 /// The first least-squares curve of a fit: with the settings' parameterization, moved towards
 /// uniform spacing (in quarter steps) only as far as needed for a sound system: every control
 /// point supported by its own point (Schoenberg–Whitney, with a margin) and a curve that
-/// stays near the points' polyline. Unevenly spaced points with uniform knots otherwise leave knot spans
-/// without points. Returns the curve, its parameters and the blend weight used (0 = as set).
+/// stays near the points' polyline. Unevenly spaced points with uniform knots otherwise
+/// leave knot spans without points. Returns the curve, its parameters and the blend weight used (0 = as set).
 fn first_fit(
     q: &[Vec2],
     settings: &FitSettings,
@@ -475,9 +491,9 @@ fn solve_kkt(
     // Reject near-singular systems: their solutions interpolate to a few digits only, with
     // loops between the points. The pivot ratio is a cheap lower bound of the condition.
     let pivots = lu.u().diagonal();
-    let (lo, hi) = pivots
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(lo, hi), v| (lo.min(v.abs()), hi.max(v.abs())));
+    let (lo, hi) = pivots.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
+        (lo.min(v.abs()), hi.max(v.abs()))
+    });
     if !(lo > MIN_PIVOT_RATIO * hi) {
         return None;
     }
@@ -724,7 +740,14 @@ fn refine(
                 }
             })
             .collect();
-        let curve = solve_curve(q, &next, degree, fit.curve.knots(), count, settings.smoothing)?;
+        let curve = solve_curve(
+            q,
+            &next,
+            degree,
+            fit.curve.knots(),
+            count,
+            settings.smoothing,
+        )?;
         let (params, sq_errors) = project_all(&curve, q, &next, Some(REPARAM_NEWTON_STEPS));
         let new: f64 = sq_errors.iter().sum();
         // Compare RMS values (square roots of the sums).
@@ -800,7 +823,15 @@ fn fit_run(
                 count = count.max(2);
             }
             let mut fit = start_fit(q, degree, count, settings, None)?;
-            refine(&mut fit, q, settings, diag, full, REPARAM_MIN_IMPROVEMENT, None)?;
+            refine(
+                &mut fit,
+                q,
+                settings,
+                diag,
+                full,
+                REPARAM_MIN_IMPROVEMENT,
+                None,
+            )?;
             finish(&mut fit, q);
             Ok(fit)
         }
@@ -812,10 +843,10 @@ fn fit_run(
                 smoothing: 0.0,
                 ..*settings
             };
-            let area_ref = start_fit(q, degree, points, &interpolating, None)
+            let interpolant = start_fit(q, degree, points, &interpolating, None)
                 .ok()
-                .filter(|f| f.max_error() <= 1e-9 * diag)
-                .map(|f| f.curve.area());
+                .filter(|f| f.max_error() <= 1e-9 * diag);
+            let area_ref = interpolant.as_ref().map(|f| f.curve.area());
             let area_allowance =
                 area_ref.map(|a| settings.tolerance * (a.abs() + 1e-3 * diag * diag));
             let passes = |f: &PieceFit| {
@@ -828,7 +859,15 @@ fn fit_run(
             let mut warm: Option<Vec<f64>> = None;
             let mut candidate = |count: usize| -> Result<PieceFit, FitError> {
                 let mut fit = start_fit(q, degree, count, settings, warm.as_deref())?;
-                refine(&mut fit, q, settings, diag, full, SEARCH_MIN_IMPROVEMENT, Some(&passes))?;
+                refine(
+                    &mut fit,
+                    q,
+                    settings,
+                    diag,
+                    full,
+                    SEARCH_MIN_IMPROVEMENT,
+                    Some(&passes),
+                )?;
                 warm = Some(fit.params.clone());
                 Ok(fit)
             };
@@ -862,11 +901,33 @@ fn fit_run(
             // The last refinement can move the curve off a criterion it met during the
             // search: then one more control point.
             loop {
-                refine(&mut fit, q, settings, diag, full, REPARAM_MIN_IMPROVEMENT, None)?;
+                refine(
+                    &mut fit,
+                    q,
+                    settings,
+                    diag,
+                    full,
+                    REPARAM_MIN_IMPROVEMENT,
+                    None,
+                )?;
                 finish(&mut fit, q);
                 let count = fit.curve.control().len();
-                if passes(&fit) || count >= points {
+                if passes(&fit) {
                     return Ok(fit);
+                }
+                if count >= points {
+                    // Even one control point per point misses the tolerance with the
+                    // smoothing: "up to interpolation" ends at the interpolating curve.
+                    return Ok(match interpolant {
+                        Some(mut exact) => {
+                            notes.push(format!(
+                                "{label}no smoothed fit meets the tolerance: the points are interpolated"
+                            ));
+                            finish(&mut exact, q);
+                            exact
+                        }
+                        None => fit,
+                    });
                 }
                 fit = start_fit(q, degree, count + 1, settings, Some(&fit.params))?;
             }
