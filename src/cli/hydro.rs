@@ -1,10 +1,14 @@
 //! `hullfit hydro FILE [--draft T | --drafts FROM:TO:STEP] [--json | --csv]`.
 
+use std::io::Write;
 use std::path::PathBuf;
 
 use clap::Args;
 
 use super::CliError;
+use crate::fitted::FittedHull;
+use crate::hull::{self, Units};
+use crate::hydro::{HydroError, HydroModel, Hydrostatics, table};
 
 /// Arguments of `hullfit hydro`.
 #[derive(Debug, Args)]
@@ -25,7 +29,166 @@ pub struct HydroArgs {
     pub csv: bool,
 }
 
+/// Most drafts one `--drafts` table may hold.
+pub const MAX_DRAFTS: usize = 10_000;
+
+/// Parses `FROM:TO:STEP` into the drafts FROM, FROM + STEP, … up to TO (TO itself included
+/// when the steps reach it to within a millionth of a step).
+pub fn parse_drafts(spec: &str) -> Result<Vec<f64>, String> {
+    let parts: Vec<&str> = spec.split(':').collect();
+    if parts.len() != 3 {
+        return Err(format!(
+            "--drafts {spec:?}: expected FROM:TO:STEP, three numbers separated by colons, e.g. 1:6.25:0.25"
+        ));
+    }
+    let mut v = [0.0; 3];
+    for (k, (part, what)) in parts.iter().zip(["FROM", "TO", "STEP"]).enumerate() {
+        v[k] = part
+            .trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| format!("--drafts {spec:?}: {what} {part:?} is not a number"))?;
+    }
+    let [from, to, step] = v;
+    if !(step > 0.0) {
+        return Err(format!("--drafts {spec:?}: STEP must be positive"));
+    }
+    if to < from {
+        return Err(format!(
+            "--drafts {spec:?}: TO ({to}) is below FROM ({from})"
+        ));
+    }
+    let steps = ((to - from) / step + 1e-6).floor();
+    if !(steps < MAX_DRAFTS as f64) {
+        return Err(format!(
+            "--drafts {spec:?}: that is more than {MAX_DRAFTS} drafts; use a larger STEP"
+        ));
+    }
+    let n = steps as usize;
+    let mut drafts: Vec<f64> = (0..=n).map(|i| from + step * i as f64).collect();
+    if let Some(last) = drafts.last_mut()
+        && (to - *last).abs() <= 1e-6 * step
+    {
+        *last = to;
+    }
+    Ok(drafts)
+}
+
+/// Where the drafts came from: a bad one is a usage error when the user typed it, a data
+/// error when the file's design draft is at fault.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Source {
+    Argument,
+    DesignDraft,
+}
+
 /// Runs `hullfit hydro`.
-pub fn run(_args: &HydroArgs) -> Result<(), CliError> {
-    Err(CliError::usage("hydro: not built yet"))
+pub fn run(args: &HydroArgs) -> Result<(), CliError> {
+    let table_drafts = match &args.drafts {
+        Some(spec) => Some(parse_drafts(spec).map_err(CliError::usage)?),
+        None => None,
+    };
+    let hull = hull::load_hull(&args.file)?;
+    let file = args.file.display().to_string();
+    let (drafts, source) = match (table_drafts, args.draft, hull.design.draft) {
+        (Some(list), _, _) => (list, Source::Argument),
+        (None, Some(t), _) => (vec![t], Source::Argument),
+        (None, None, Some(t)) => (vec![t], Source::DesignDraft),
+        (None, None, None) => {
+            return Err(CliError::usage(format!(
+                "{file}: the hull has no design draft: pass --draft T or --drafts FROM:TO:STEP \
+                 (or set draft in the [design] table)"
+            )));
+        }
+    };
+    let fitted = FittedHull::new(&hull);
+    let model =
+        HydroModel::new(&hull, &fitted).map_err(|e| CliError::data(format!("{file}: {e}")))?;
+    let rows = model.table(&drafts).map_err(|e| {
+        let message = format!("{file}: {e}");
+        let drafts_fault = matches!(
+            e,
+            HydroError::Dry { .. } | HydroError::Submerged { .. } | HydroError::Draft { .. }
+        );
+        if drafts_fault && source == Source::Argument {
+            CliError::usage(message)
+        } else if drafts_fault {
+            CliError::data(format!("{message} (the design draft in [design])"))
+        } else {
+            CliError::data(message)
+        }
+    })?;
+    let text = if args.json {
+        let json = if args.drafts.is_some() {
+            serde_json::to_string_pretty(&rows)
+        } else {
+            serde_json::to_string_pretty(&rows[0])
+        };
+        let mut s = json.map_err(|e| CliError::data(format!("cannot encode the report: {e}")))?;
+        s.push('\n');
+        s
+    } else if args.csv {
+        table::csv(&rows)
+    } else {
+        human(&hull, &rows, args.drafts.is_some())
+    };
+    std::io::stdout()
+        .write_all(text.as_bytes())
+        .map_err(|e| CliError::io(format!("cannot write to stdout: {e}")))
+}
+
+/// The readable report: a title line, then a listing (one draft) or a table (several).
+fn human(hull: &hull::Hull, rows: &[Hydrostatics], many: bool) -> String {
+    let d = hull.design.density_or_default();
+    let mut out = format!(
+        "{}: hydrostatics, {} stations, units {}, density {d} t/m^3\n",
+        hull.name,
+        hull.stations.len(),
+        hull.units
+    );
+    let (l, b) = match (hull.design.lpp, hull.design.beam) {
+        (Some(l), Some(b)) => (format!("lpp {l}"), format!("beam {b}")),
+        (l, b) => (
+            l.map_or("lwl".to_string(), |l| format!("lpp {l}")),
+            b.map_or("bwl".to_string(), |b| format!("beam {b}")),
+        ),
+    };
+    out += &format!("coefficients on L = {l}, B = {b}\n\n");
+    if many {
+        out += &table::wide_table(rows, hull.units);
+    } else {
+        out += &table::listing(&rows[0], hull.units);
+    }
+    if hull.units != Units::Metre {
+        out += "\ntpc and mct are given for hulls in metres only; displacement is rho x volume in these units\n";
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn drafts_spec_includes_the_end_and_rejects_nonsense() {
+        assert_eq!(parse_drafts("1:2:0.5").unwrap(), vec![1.0, 1.5, 2.0]);
+        let d = parse_drafts("1:6.25:0.25").unwrap();
+        assert_eq!(d.len(), 22);
+        assert_eq!(*d.last().unwrap(), 6.25);
+        assert_eq!(parse_drafts("2:2:1").unwrap(), vec![2.0]);
+        assert_eq!(parse_drafts("0:1:0.3").unwrap().len(), 4);
+        for bad in [
+            "1:2",
+            "a:2:1",
+            "1:2:0",
+            "1:2:-1",
+            "3:2:1",
+            "0:1e9:1e-6",
+            "1:inf:1",
+            "",
+        ] {
+            assert!(parse_drafts(bad).is_err(), "{bad}");
+        }
+    }
 }

@@ -105,7 +105,9 @@ mod tests {
 
     /// ∫ over [a, b] of c0 + c1 x + c2 x² + c3 x³.
     fn exact(c: [f64; 4], a: f64, b: f64) -> f64 {
-        let p = |x: f64| c[0] * x + c[1] * x * x / 2.0 + c[2] * x.powi(3) / 3.0 + c[3] * x.powi(4) / 4.0;
+        let p = |x: f64| {
+            c[0] * x + c[1] * x * x / 2.0 + c[2] * x.powi(3) / 3.0 + c[3] * x.powi(4) / 4.0
+        };
         p(b) - p(a)
     }
 
@@ -131,9 +133,16 @@ mod tests {
         let mut xs = vec![0.0, 0.5];
         xs.extend((1..=9).map(|i| i as f64));
         xs.extend([9.5, 10.0]);
-        for c in [[2.0, -1.0, 0.25, 0.0], [0.0, 0.0, 1.0, 0.0], [1.0, 0.0, 0.0, 0.0]] {
+        for c in [
+            [2.0, -1.0, 0.25, 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+            [1.0, 0.0, 0.0, 0.0],
+        ] {
             let (got, want) = (integrate(&xs, poly(c)), exact(c, 0.0, 10.0));
-            assert!((got - want).abs() < 1e-12 * want.abs().max(1.0), "{c:?}: {got} vs {want}");
+            assert!(
+                (got - want).abs() < 1e-12 * want.abs().max(1.0),
+                "{c:?}: {got} vs {want}"
+            );
         }
     }
 
@@ -152,7 +161,10 @@ mod tests {
         let cubic = [0.0, 0.0, 0.0, 1.0];
         let (got, want) = (integrate(&xs, poly(cubic)), exact(cubic, 0.0, 7.0));
         let err = (got - want).abs();
-        assert!(err > 1e-6 && err < 1e-2 * want, "cubic error {err} on {want}");
+        assert!(
+            err > 1e-6 && err < 1e-2 * want,
+            "cubic error {err} on {want}"
+        );
     }
 
     #[test]
@@ -167,7 +179,10 @@ mod tests {
     #[test]
     fn two_stations_give_the_trapezoid_and_bad_input_is_refused() {
         assert_eq!(simpson_weights(&[1.0, 3.0]).unwrap(), vec![1.0, 1.0]);
-        assert!(matches!(simpson_weights(&[1.0]), Err(IntegrateError::TooFew { count: 1 })));
+        assert!(matches!(
+            simpson_weights(&[1.0]),
+            Err(IntegrateError::TooFew { count: 1 })
+        ));
         assert!(matches!(
             simpson_weights(&[0.0, 1.0, 1.0]),
             Err(IntegrateError::Order { index: 2, .. })

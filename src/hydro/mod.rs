@@ -25,7 +25,7 @@ use crate::spline::section::Submerged;
 use sections::StationGeometry;
 
 /// Girth segments of the loft used for the wetted surface.
-pub const WETTED_SEGMENTS: usize = 200;
+pub const WETTED_SEGMENTS: usize = 100;
 
 /// Intermediate sections per interval of the (smooth) loft used for the wetted surface.
 pub const WETTED_BETWEEN: usize = 4;
@@ -106,7 +106,9 @@ pub enum HydroError {
         reason: String,
     },
     /// Station positions must increase strictly (and be finite).
-    #[error("station {name} is at x = {x}, which is not after the station before it (x = {previous})")]
+    #[error(
+        "station {name} is at x = {x}, which is not after the station before it (x = {previous})"
+    )]
     StationOrder {
         /// Display name of the station.
         name: String,
@@ -132,7 +134,9 @@ pub enum HydroError {
         keel: f64,
     },
     /// The waterplane is empty: the deck is under water everywhere.
-    #[error("at draft {draft} the hull is completely under water (the highest deck edge is at z = {deck}): use a draft below it")]
+    #[error(
+        "at draft {draft} the hull is completely under water (the highest deck edge is at z = {deck}): use a draft below it"
+    )]
     Submerged {
         /// The draft given.
         draft: f64,
@@ -218,9 +222,16 @@ impl<'a> HydroModel<'a> {
             stations.push(StationGeometry::new(section));
         }
         // The checks above are those of the weights, which therefore cannot fail here.
-        let weights = integrate::simpson_weights(&xs).map_err(|_| HydroError::TooFewStations { count })?;
-        let keel = stations.iter().map(|s| s.z_min).fold(f64::INFINITY, f64::min);
-        let deck = stations.iter().map(|s| s.z_max).fold(f64::NEG_INFINITY, f64::max);
+        let weights =
+            integrate::simpson_weights(&xs).map_err(|_| HydroError::TooFewStations { count })?;
+        let keel = stations
+            .iter()
+            .map(|s| s.z_min)
+            .fold(f64::INFINITY, f64::min);
+        let deck = stations
+            .iter()
+            .map(|s| s.z_max)
+            .fold(f64::NEG_INFINITY, f64::max);
         let y_max = stations
             .iter()
             .map(|s| s.section.bounding_box().1[0].abs())
@@ -341,7 +352,8 @@ impl<'a> HydroModel<'a> {
         };
         let first = &subs[0];
         let last = &subs[subs.len() - 1];
-        let wetted_surface = 2.0 * self.wet.area_below(draft, self.edge_tol) + 2.0 * (first.area + last.area);
+        let wetted_surface =
+            2.0 * self.wet.area_below(draft, self.edge_tol) + 2.0 * (first.area + last.area);
         Ok(Hydrostatics {
             draft,
             volume,
@@ -380,8 +392,10 @@ impl<'a> HydroModel<'a> {
         let xs = &self.xs;
         let wet = |k: usize| st[k].z_min < draft;
         let bwl = 2.0 * subs.iter().map(|s| s.half_breadth).fold(0.0, f64::max);
-        let (Some(k0), Some(k1)) = ((0..xs.len()).find(|&k| wet(k)), (0..xs.len()).rfind(|&k| wet(k)))
-        else {
+        let (Some(k0), Some(k1)) = (
+            (0..xs.len()).find(|&k| wet(k)),
+            (0..xs.len()).rfind(|&k| wet(k)),
+        ) else {
             return (0.0, bwl);
         };
         let crossing = |dry: usize, wet: usize| {
@@ -390,7 +404,11 @@ impl<'a> HydroModel<'a> {
             xs[dry] + f * (xs[wet] - xs[dry])
         };
         let aft = if k0 > 0 { crossing(k0 - 1, k0) } else { xs[k0] };
-        let fwd = if k1 + 1 < xs.len() { crossing(k1 + 1, k1) } else { xs[k1] };
+        let fwd = if k1 + 1 < xs.len() {
+            crossing(k1 + 1, k1)
+        } else {
+            xs[k1]
+        };
         (fwd - aft, bwl)
     }
 
@@ -413,11 +431,19 @@ impl<'a> HydroModel<'a> {
 }
 
 /// The hydrostatics of `hull` at `draft`.
-pub fn hydrostatics(hull: &Hull, fitted: &FittedHull, draft: f64) -> Result<Hydrostatics, HydroError> {
+pub fn hydrostatics(
+    hull: &Hull,
+    fitted: &FittedHull,
+    draft: f64,
+) -> Result<Hydrostatics, HydroError> {
     HydroModel::new(hull, fitted)?.at(draft)
 }
 
 /// The hydrostatics of `hull` at every draft, preparing the hull once.
-pub fn table(hull: &Hull, fitted: &FittedHull, drafts: &[f64]) -> Result<Vec<Hydrostatics>, HydroError> {
+pub fn table(
+    hull: &Hull,
+    fitted: &FittedHull,
+    drafts: &[f64],
+) -> Result<Vec<Hydrostatics>, HydroError> {
     HydroModel::new(hull, fitted)?.table(drafts)
 }

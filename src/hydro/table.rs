@@ -106,13 +106,19 @@ fn show(v: Option<f64>, coefficient: bool) -> String {
         None => "-".to_string(),
         Some(v) if coefficient => format!("{v:.4}"),
         Some(v) => {
-            let a = v.abs();
+            // Six significant digits, counted after rounding (9.9999999 shows as 10.0000).
+            let rounded: f64 = format!("{v:.5e}").parse().unwrap_or(v);
+            let a = rounded.abs();
             if a != 0.0 && !(1e-3..1e7).contains(&a) {
                 format!("{v:.4e}")
             } else {
-                let digits = if a == 0.0 { 0 } else { a.log10().floor() as i32 };
+                let digits = if a == 0.0 {
+                    0
+                } else {
+                    a.log10().floor() as i32
+                };
                 let decimals = (5 - digits).clamp(0, 6) as usize;
-                format!("{v:.decimals$}")
+                format!("{rounded:.decimals$}")
             }
         }
     }
@@ -156,7 +162,11 @@ pub fn wide_table(rows: &[Hydrostatics], units: Units) -> String {
         .iter()
         .map(|k| {
             let u = unit(k, units);
-            if u.is_empty() { "-".to_string() } else { format!("[{u}]") }
+            if u.is_empty() {
+                "-".to_string()
+            } else {
+                format!("[{u}]")
+            }
         })
         .collect();
     let widths: Vec<usize> = (0..KEYS.len())
@@ -170,7 +180,10 @@ pub fn wide_table(rows: &[Hydrostatics], units: Units) -> String {
         })
         .collect();
     let mut out = String::new();
-    for row in std::iter::once(&head).chain(std::iter::once(&units_row)).chain(body.iter()) {
+    for row in std::iter::once(&head)
+        .chain(std::iter::once(&units_row))
+        .chain(body.iter())
+    {
         let line: Vec<String> = row
             .iter()
             .zip(&widths)

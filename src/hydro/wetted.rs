@@ -5,70 +5,96 @@
 use crate::loft::Loft;
 use crate::loft::mesh::{ClipSums, clip_triangle};
 
-/// One triangle with what the clipping needs to skip it quickly.
+/// The height range and area of one grid quad (its two triangles).
 #[derive(Debug, Clone, Copy)]
-struct Tri {
-    v: [[f64; 3]; 3],
+struct Quad {
     z_min: f64,
     z_max: f64,
     area: f64,
 }
 
-/// The starboard side surface, ready to be cut at any draft.
+/// The starboard side surface as a grid, ready to be cut at any draft.
+///
+/// Every row is a section with the centreline point at the keel's height in front and the
+/// one at the sheer height behind, so the keel strip and the deck are grid quads like the
+/// rest; where a section starts or ends on the centreline those quads have no area.
 #[derive(Debug, Clone, Default)]
 pub struct WetSurface {
-    tris: Vec<Tri>,
+    /// Points per row: the girth samples and the two centreline points.
+    width: usize,
+    points: Vec<[f64; 3]>,
+    quads: Vec<Quad>,
+}
+
+#[inline]
+fn double_area(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> f64 {
+    let (u, v) = (sub(b, a), sub(c, a));
+    let n = [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ];
+    (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
 }
 
 impl WetSurface {
-    /// Collects the triangles of `loft`: the hull quads, and the strips that join the first
-    /// and last girth points to the centreline (the keel strip, the deck). Zero-area
-    /// triangles are left out.
+    /// The surface of `loft`, with its quads' extents and areas.
     pub fn new(loft: &Loft) -> WetSurface {
-        let mut tris = Vec::with_capacity(2 * loft.rows() * (loft.girth + 1));
-        let mut add = |v: [[f64; 3]; 3]| {
-            let n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
-            let area = 0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-            if area > 0.0 {
-                let z_min = v[0][2].min(v[1][2]).min(v[2][2]);
-                let z_max = v[0][2].max(v[1][2]).max(v[2][2]);
-                tris.push(Tri {
-                    v,
-                    z_min,
-                    z_max,
-                    area,
-                });
-            }
+        let width = loft.girth + 2;
+        let mut points = Vec::with_capacity(loft.rows() * width);
+        for r in 0..loft.rows() {
+            let row = loft.row(r);
+            let (first, last) = (row[0], row[row.len() - 1]);
+            points.push([first[0], 0.0, first[2]]);
+            points.extend_from_slice(row);
+            points.push([last[0], 0.0, last[2]]);
+        }
+        let mut s = WetSurface {
+            width,
+            points,
+            quads: Vec::with_capacity((loft.rows() - 1) * (width - 1)),
         };
-        for t in loft.triangles() {
-            add(t);
-        }
-        let g = loft.girth;
-        let on_centreline = |p: [f64; 3]| [p[0], 0.0, p[2]];
         for r in 0..loft.rows() - 1 {
-            for i in [0, g - 1] {
-                let (a, b) = (loft.point(r, i), loft.point(r + 1, i));
-                let (ca, cb) = (on_centreline(a), on_centreline(b));
-                add([a, ca, cb]);
-                add([a, cb, b]);
+            for i in 0..width - 1 {
+                let [a, b, c, d] = s.corners(r, i);
+                let z_min = a[2].min(b[2]).min(c[2]).min(d[2]);
+                let z_max = a[2].max(b[2]).max(c[2]).max(d[2]);
+                let area = 0.5 * (double_area(a, b, c) + double_area(a, c, d));
+                s.quads.push(Quad { z_min, z_max, area });
             }
         }
-        WetSurface { tris }
+        s
     }
 
-    /// The area of the surface below z = `draft` (one side). Triangles lying in the
-    /// waterplane (within `tol`: a deck at the draft) are the waterplane, not wetted.
+    /// A = P(r, i), B = P(r, i + 1), C = P(r + 1, i + 1), D = P(r + 1, i).
+    #[inline]
+    fn corners(&self, r: usize, i: usize) -> [[f64; 3]; 4] {
+        let w = self.width;
+        let p = &self.points;
+        [
+            p[r * w + i],
+            p[r * w + i + 1],
+            p[(r + 1) * w + i + 1],
+            p[(r + 1) * w + i],
+        ]
+    }
+
+    /// The area of the surface below z = `draft` (one side). Quads lying in the waterplane
+    /// (within `tol`: a deck at the draft) are the waterplane, not wetted.
     pub fn area_below(&self, draft: f64, tol: f64) -> f64 {
         let mut full = 0.0;
         let mut cut = ClipSums::default();
-        for t in &self.tris {
-            if t.z_min >= draft - tol {
+        let per_row = self.width - 1;
+        for (k, q) in self.quads.iter().enumerate() {
+            if q.z_min >= draft - tol || q.area == 0.0 {
                 continue;
             }
-            if t.z_max <= draft {
-                full += t.area;
+            if q.z_max <= draft {
+                full += q.area;
             } else {
-                clip_triangle(t.v[0], t.v[1], t.v[2], draft, &mut cut);
+                let [a, b, c, d] = self.corners(k / per_row, k % per_row);
+                clip_triangle(a, b, c, draft, &mut cut);
+                clip_triangle(a, c, d, draft, &mut cut);
             }
         }
         full + cut.area()
@@ -78,13 +104,4 @@ impl WetSurface {
 #[inline]
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-#[inline]
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }

@@ -21,7 +21,9 @@ pub fn triangulate(ring: &[[f64; 2]], tol: f64) -> Vec<[usize; 3]> {
     if n < 3 {
         return out;
     }
-    let twice_area: f64 = (0..n).map(|i| cross([0.0; 2], ring[i], ring[(i + 1) % n])).sum();
+    let twice_area: f64 = (0..n)
+        .map(|i| cross([0.0; 2], ring[i], ring[(i + 1) % n]))
+        .sum();
     if !(twice_area.abs() > tol) {
         return out;
     }
@@ -36,7 +38,9 @@ pub fn triangulate(ring: &[[f64; 2]], tol: f64) -> Vec<[usize; 3]> {
     // Only corners that are not convex can lie inside an ear (a standard ear-clipping fact).
     let mut blockers: Vec<usize> = (0..n).filter(|&v| !convex[v]).collect();
     let inside = |q: [f64; 2], a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
-        sigma * cross(a, b, q) >= -tol && sigma * cross(b, c, q) >= -tol && sigma * cross(c, a, q) >= -tol
+        sigma * cross(a, b, q) >= -tol
+            && sigma * cross(b, c, q) >= -tol
+            && sigma * cross(c, a, q) >= -tol
     };
     let mut left = n;
     let mut v = 0;
@@ -123,7 +127,11 @@ mod tests {
         ring.push([0.0, 4.0]);
         let tris = triangulate(&ring, 1e-20);
         assert_eq!(tris.len(), ring.len() - 2);
-        assert!((area(&ring, &tris) - 20.0).abs() < 1e-12, "{}", area(&ring, &tris));
+        assert!(
+            (area(&ring, &tris) - 20.0).abs() < 1e-12,
+            "{}",
+            area(&ring, &tris)
+        );
         for t in &tris {
             let a = 0.5 * cross(ring[t[0]], ring[t[1]], ring[t[2]]);
             assert!(a > 1e-9, "sliver {t:?}: area {a}");
@@ -146,11 +154,17 @@ mod tests {
         assert_eq!(tris.len(), ring.len() - 2);
         let got = area(&ring, &tris);
         assert!((got - exact).abs() < 1e-12 * exact, "{got} vs {exact}");
-        assert!(tris.iter().all(|t| cross(ring[t[0]], ring[t[1]], ring[t[2]]) > 0.0));
+        assert!(
+            tris.iter()
+                .all(|t| cross(ring[t[0]], ring[t[1]], ring[t[2]]) > 0.0)
+        );
         // Clockwise input gives clockwise triangles.
         ring.reverse();
         let tris = triangulate(&ring, 1e-20);
-        assert!(tris.iter().all(|t| cross(ring[t[0]], ring[t[1]], ring[t[2]]) < 0.0));
+        assert!(
+            tris.iter()
+                .all(|t| cross(ring[t[0]], ring[t[1]], ring[t[2]]) < 0.0)
+        );
     }
 
     #[test]

@@ -245,18 +245,12 @@ pub(crate) fn clip_triangle(a: [f64; 3], b: [f64; 3], c: [f64; 3], level: f64, a
     let below = [za < level, zb < level, zc < level];
     let count = below.iter().filter(|&&x| x).count();
     let lone_below = count == 1;
-    let k = (0..3)
-        .find(|&k| below[k] == lone_below)
-        .unwrap_or_default();
+    let k = (0..3).find(|&k| below[k] == lone_below).unwrap_or_default();
     let v = [a, b, c];
     let (p, q, r) = (v[k], v[(k + 1) % 3], v[(k + 2) % 3]);
     let cut = |u: [f64; 3], w: [f64; 3]| {
         let s = (level - u[2]) / (w[2] - u[2]);
-        [
-            u[0] + s * (w[0] - u[0]),
-            u[1] + s * (w[1] - u[1]),
-            level,
-        ]
+        [u[0] + s * (w[0] - u[0]), u[1] + s * (w[1] - u[1]), level]
     };
     let pq = cut(p, q);
     let pr = cut(p, r);
@@ -350,8 +344,16 @@ mod tests {
         for level in [0.5, 1.0, 1.7] {
             let cl = m.clip_below(level);
             let v = 4.0 * 3.0 * level;
-            assert!((cl.volume - v).abs() < 1e-12, "{level}: {} vs {v}", cl.volume);
-            assert!((cl.centroid[2] - level / 2.0).abs() < 1e-12, "{:?}", cl.centroid);
+            assert!(
+                (cl.volume - v).abs() < 1e-12,
+                "{level}: {} vs {v}",
+                cl.volume
+            );
+            assert!(
+                (cl.centroid[2] - level / 2.0).abs() < 1e-12,
+                "{:?}",
+                cl.centroid
+            );
             assert!((cl.centroid[0] - 2.0).abs() < 1e-12, "{:?}", cl.centroid);
             let wet = 12.0 + 2.0 * level * (4.0 + 3.0);
             assert!((cl.area - wet).abs() < 1e-12, "{} vs {wet}", cl.area);
@@ -364,14 +366,24 @@ mod tests {
     fn clipping_a_tilted_solid_matches_its_closed_form() {
         // A tetrahedron standing on its apex is cut into a smaller similar tetrahedron.
         let m = Mesh {
-            vertices: vec![[0.0, 0.0, 0.0], [1.0, -1.0, 2.0], [1.0, 1.0, 2.0], [-1.0, 0.0, 2.0]],
+            vertices: vec![
+                [0.0, 0.0, 0.0],
+                [1.0, -1.0, 2.0],
+                [1.0, 1.0, 2.0],
+                [-1.0, 0.0, 2.0],
+            ],
             triangles: vec![[0, 2, 1], [0, 3, 2], [0, 1, 3], [1, 2, 3]],
         };
         m.check_closed().unwrap();
         let full = m.volume();
         assert!(full > 0.0);
         let cl = m.clip_below(1.0);
-        assert!((cl.volume - full / 8.0).abs() < 1e-14, "{} vs {}", cl.volume, full / 8.0);
+        assert!(
+            (cl.volume - full / 8.0).abs() < 1e-14,
+            "{} vs {}",
+            cl.volume,
+            full / 8.0
+        );
         // The apex cone's centroid is 3/4 of the way from the apex to the cut.
         assert!((cl.centroid[2] - 0.75).abs() < 1e-14, "{:?}", cl.centroid);
     }
@@ -389,7 +401,10 @@ mod tests {
         assert!(matches!(m.check_closed(), Err(MeshDefect::BadIndex { .. })));
         let mut m = cuboid(1.0, 1.0, 1.0);
         m.triangles[0][1] = m.triangles[0][0];
-        assert!(matches!(m.check_closed(), Err(MeshDefect::Degenerate { .. })));
+        assert!(matches!(
+            m.check_closed(),
+            Err(MeshDefect::Degenerate { .. })
+        ));
         assert_eq!(cuboid(1.0, 1.0, 1.0).normal(1), [0.0, 0.0, -1.0]);
     }
 }

@@ -20,7 +20,7 @@ pub mod stl;
 mod write;
 
 pub use mesh::{Clipped, Mesh, MeshDefect};
-pub use write::{MeshFormat, WriteError, write_mesh};
+pub use write::{MeshFormat, encode, write_mesh};
 
 use crate::fitted::FittedHull;
 use crate::spline::Vec2;
@@ -35,7 +35,7 @@ pub const DEFAULT_BETWEEN: usize = 4;
 pub const MAX_SEGMENTS: usize = 1_000_000;
 
 /// Largest number of grid vertices a loft builds (the closed mesh doubles it; indices are u32).
-pub const MAX_VERTICES: usize = 200_000_000;
+pub const MAX_VERTICES: usize = 50_000_000;
 
 /// Half-breadths below this fraction of the hull's size are on the centreline: the keel, a
 /// knife-edge stem. They are set to exactly 0 so that the port and starboard sides share
@@ -150,7 +150,9 @@ pub enum LoftError {
         segments: usize,
     },
     /// The grid would be larger than [`MAX_VERTICES`].
-    #[error("the loft would have {vertices} vertices (at most {MAX_VERTICES}): use fewer segments or intermediate sections")]
+    #[error(
+        "the loft would have {vertices} vertices (at most {MAX_VERTICES}): use fewer segments or intermediate sections"
+    )]
     TooLarge {
         /// Rows × girth samples.
         vertices: usize,
@@ -528,19 +530,52 @@ impl<'a> MeshBuilder<'a> {
         }
     }
 
-    /// Numbers the port side: mirror images, except on the centreline (shared).
+    /// Numbers the port side: mirror images, sharing the starboard vertex on the
+    /// centreline where the starboard surface ends there: on the edge of the grid (keel,
+    /// sheer, end sections) or beside a triangle that lies on the centreline (dropped from
+    /// both sides, see [`MeshBuilder::pair`]). Inside the surface, where a section touches
+    /// the centreline and its neighbours do not (the hull pinched to nothing at one station),
+    /// each side keeps its own vertex, so that every edge still has exactly two triangles.
     fn port(&mut self) {
         let loft = self.loft;
         let g = loft.girth;
+        let rows = loft.rows();
+        let on = |r: usize, i: usize| loft.points[r * g + i][1] == 0.0;
+        let flat = |t: [(usize, usize); 3]| t.iter().all(|&(r, i)| on(r, i));
+        let mut shared = vec![false; self.mesh.vertices.len()];
+        for r in 0..rows {
+            for i in 0..g {
+                if !on(r, i) {
+                    continue;
+                }
+                let edge = r == 0 || r + 1 == rows || i == 0 || i + 1 == g;
+                let boundary = edge
+                    || [
+                        [(r, i), (r, i + 1), (r + 1, i + 1)],
+                        [(r, i), (r + 1, i + 1), (r + 1, i)],
+                        [(r, i - 1), (r, i), (r + 1, i)],
+                        [(r - 1, i), (r, i + 1), (r, i)],
+                        [(r - 1, i - 1), (r - 1, i), (r, i)],
+                        [(r - 1, i - 1), (r, i), (r, i - 1)],
+                    ]
+                    .into_iter()
+                    .any(flat);
+                if boundary {
+                    shared[self.s[r * g + i] as usize] = true;
+                }
+            }
+        }
         self.p = Vec::with_capacity(self.s.len());
         for k in 0..self.s.len() {
             let q = loft.points[k];
-            let idx = if q[1] == 0.0 {
+            let idx = if q[1] == 0.0 && shared[self.s[k] as usize] {
                 self.s[k]
             } else if k % g > 0 && self.s[k] == self.s[k - 1] {
                 self.p[k - 1]
             } else {
-                self.add([q[0], -q[1], q[2]])
+                // −0.0 would make the centreline test above miss; keep an exact 0.
+                let y = if q[1] == 0.0 { 0.0 } else { -q[1] };
+                self.add([q[0], y, q[2]])
             };
             self.p.push(idx);
         }

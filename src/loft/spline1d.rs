@@ -116,7 +116,9 @@ impl NotAKnot {
     pub fn eval(&self, v: &[f64], m: &[f64], k: usize, t: f64) -> f64 {
         let h = self.h[k];
         let s = 1.0 - t;
-        s * v[k] + t * v[k + 1] + h * h / 6.0 * ((s * s * s - s) * m[k] + (t * t * t - t) * m[k + 1])
+        s * v[k]
+            + t * v[k + 1]
+            + h * h / 6.0 * ((s * s * s - s) * m[k] + (t * t * t - t) * m[k + 1])
     }
 }
 
@@ -136,7 +138,9 @@ mod tests {
     fn reproduces_cubics_on_uneven_abscissae() {
         let f = |x: f64| 2.0 - 0.5 * x + 0.3 * x * x - 0.07 * x * x * x;
         for n in [4usize, 5, 7, 12] {
-            let x: Vec<f64> = (0..n).map(|i| (i as f64).powf(1.3) + 0.1 * i as f64).collect();
+            let x: Vec<f64> = (0..n)
+                .map(|i| (i as f64).powf(1.3) + 0.1 * i as f64)
+                .collect();
             let v: Vec<f64> = x.iter().map(|&x| f(x)).collect();
             for q in 0..50 {
                 let at = x[0] + (x[n - 1] - x[0]) * q as f64 / 49.0;

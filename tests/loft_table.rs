@@ -1,0 +1,107 @@
+//! The comparison table of docs/loft.md: both lofts of the Wigley hull against its closed
+//! forms, over the girth segments N and the intermediate sections K. Run with
+//! `cargo test --release --test loft_table -- --nocapture` to print it.
+
+mod hydro_common;
+
+use hullfit::fitted::FittedHull;
+use hullfit::hydro::hydrostatics;
+use hullfit::loft::{LoftKind, LoftOptions, loft};
+
+const L: f64 = 100.0;
+const B: f64 = 10.0;
+const T: f64 = 6.25;
+
+/// The exact half-hull surface area of the Wigley hull up to z = T,
+/// ∫∫ √(1 + y_x² + y_z²) dx dz, by composite Simpson on a fine grid (the integrand is smooth).
+fn wigley_half_area() -> f64 {
+    let (nx, nz) = (2000usize, 400usize);
+    let simpson = |i: usize, n: usize| {
+        if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        }
+    };
+    let (hx, hz) = (L / nx as f64, T / nz as f64);
+    let mut sum = 0.0;
+    for i in 0..=nx {
+        let x = i as f64 * hx;
+        let u = 2.0 * (x - L / 2.0) / L;
+        for j in 0..=nz {
+            let z = j as f64 * hz;
+            let d = (T - z) / T;
+            let yx = B / 2.0 * (1.0 - d * d) * (-2.0 * u) * (2.0 / L);
+            let yz = B / 2.0 * (1.0 - u * u) * (2.0 * d / T);
+            sum += simpson(i, nx) * simpson(j, nz) * (1.0 + yx * yx + yz * yz).sqrt();
+        }
+    }
+    sum * hx * hz / 9.0
+}
+
+#[test]
+fn wigley_loft_comparison_table() {
+    let mut hull = hydro_common::wigley_classic();
+    // Interpolating fits keep the sections' own error (≈ 1e-5) out of the loft comparison.
+    hull.fit.smoothing = Some(0.0);
+    let fitted = FittedHull::new(&hull);
+    let volume = 4.0 * L * B * T / 9.0;
+    let area = wigley_half_area();
+    let sections = hydrostatics(&hull, &fitted, T).unwrap().volume;
+    println!(
+        "Wigley L = {L}, B = {B}, T = {T}: V = 4LBT/9 = {volume:.4}, half-hull area = {area:.4} \
+         (numerical), V from the fitted sections (Simpson) = {sections:.4}"
+    );
+    println!(
+        "| loft | K | N | half-hull area | error | mesh volume | error vs 4LBT/9 | error vs sections |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    let mut last_err = [f64::INFINITY; 2];
+    for (kind, ks) in [
+        (LoftKind::Linear, &[0usize][..]),
+        (LoftKind::Smooth, &[2, 4, 8][..]),
+    ] {
+        for &k in ks {
+            let mut errs = Vec::new();
+            for n in [100usize, 250, 1000, 4000] {
+                let lo = loft(
+                    &fitted,
+                    &LoftOptions {
+                        segments: n,
+                        kind,
+                        between: k,
+                    },
+                )
+                .unwrap();
+                let a = lo.surface_area();
+                let v = lo.closed_mesh().volume();
+                let (ea, ev, es) = (
+                    (a - area) / area,
+                    (v - volume) / volume,
+                    (v - sections) / sections,
+                );
+                println!(
+                    "| {} | {k} | {n} | {a:.4} | {ea:+.2e} | {v:.4} | {ev:+.2e} | {es:+.2e} |",
+                    kind.as_str()
+                );
+                errs.push((ea.abs(), ev.abs()));
+            }
+            // More girth segments never make the volume worse by more than round-off, and
+            // the area converges.
+            assert!(errs[3].1 <= errs[0].1 + 1e-9, "{kind:?} K={k}: {errs:?}");
+            assert!(errs[3].0 < 5e-5, "{kind:?} K={k}: area error {:?}", errs[3]);
+            if kind == LoftKind::Smooth {
+                // More intermediate sections: a better volume, at the finest N.
+                assert!(errs[3].1 < last_err[1], "K = {k}: {errs:?} vs {last_err:?}");
+            }
+            last_err = [errs[3].0, errs[3].1];
+        }
+    }
+    assert!(
+        last_err[1] < 2e-5,
+        "smooth K = 8, N = 4000: volume error {}",
+        last_err[1]
+    );
+}
