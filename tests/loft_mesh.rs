@@ -296,9 +296,14 @@ fn real_sections_knuckles_short_stations_off_centre_keels_and_failures() {
         mesh.check_closed()
             .unwrap_or_else(|e| panic!("{:?}: {e}", o.kind));
         assert!(mesh.volume() > 0.0);
-        // Independent check on the raw triangles.
+        // Independent check on the raw triangles, welded by position. The smooth loft's
+        // spline can touch the centreline inside the surface near the stem; both sides then
+        // meet at a point (each keeps its own vertex there), which a weld by position sees
+        // as a pinch, so only the linear loft is checked this way.
         let s = soup(&mesh);
-        soup_is_closed(&s).unwrap();
+        if o.kind == LoftKind::Linear {
+            soup_is_closed(&s).unwrap();
+        }
         assert!(rel(soup_volume(&s), mesh.volume()) < 1e-12);
         assert!(
             mesh.vertices

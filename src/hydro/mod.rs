@@ -232,10 +232,7 @@ impl<'a> HydroModel<'a> {
             .iter()
             .map(|s| s.z_max)
             .fold(f64::NEG_INFINITY, f64::max);
-        let y_max = stations
-            .iter()
-            .map(|s| s.section.bounding_box().1[0].abs())
-            .fold(0.0, f64::max);
+        let y_max = stations.iter().map(|s| s.y_max.abs()).fold(0.0, f64::max);
         let scale = (xs[count - 1] - xs[0]).max(deck - keel).max(y_max);
         let wet = wetted::WetSurface::new(&crate::loft::loft(fitted, wetted_loft)?);
         Ok(HydroModel {
@@ -275,9 +272,10 @@ impl<'a> HydroModel<'a> {
 
     /// The full (both sides) section area below `draft` at every station.
     pub fn section_areas(&self, draft: f64) -> Vec<f64> {
+        let mut roots = Vec::new();
         self.stations
             .iter()
-            .map(|s| 2.0 * s.submerged(draft, self.edge_tol).area)
+            .map(|s| 2.0 * s.submerged(draft, self.edge_tol, &mut roots).area)
             .collect()
     }
 
@@ -286,10 +284,11 @@ impl<'a> HydroModel<'a> {
         if !draft.is_finite() {
             return Err(HydroError::Draft { draft });
         }
+        let mut roots = Vec::with_capacity(16);
         let subs: Vec<Submerged> = self
             .stations
             .iter()
-            .map(|g| g.submerged(draft, self.edge_tol))
+            .map(|g| g.submerged(draft, self.edge_tol, &mut roots))
             .collect();
         let w = &self.weights;
         let xs = &self.xs;

@@ -10,7 +10,12 @@ use crate::loft::mesh::{ClipSums, clip_triangle};
 struct Quad {
     z_min: f64,
     z_max: f64,
+    /// Area of the triangles that count.
     area: f64,
+    /// Whether (A, B, C) and (A, C, D) count: as in the closed mesh, a triangle with all its
+    /// corners on the centreline at the edge of the grid (between the keel and a knife-edge
+    /// stem) is both sides' triangle at once and bounds nothing.
+    counts: [bool; 2],
 }
 
 /// The starboard side surface as a grid, ready to be cut at any draft.
@@ -54,13 +59,29 @@ impl WetSurface {
             points,
             quads: Vec::with_capacity((loft.rows() - 1) * (width - 1)),
         };
-        for r in 0..loft.rows() - 1 {
+        let rows = loft.rows();
+        // Shared by both sides in the closed mesh: on the centreline at the grid's edge (the
+        // added centreline columns count as edge).
+        let shared = |r: usize, i: usize, p: [f64; 3]| {
+            p[1] == 0.0 && (r == 0 || r + 1 == rows || i <= 1 || i + 2 >= width)
+        };
+        for r in 0..rows - 1 {
             for i in 0..width - 1 {
                 let [a, b, c, d] = s.corners(r, i);
                 let z_min = a[2].min(b[2]).min(c[2]).min(d[2]);
                 let z_max = a[2].max(b[2]).max(c[2]).max(d[2]);
-                let area = 0.5 * (double_area(a, b, c) + double_area(a, c, d));
-                s.quads.push(Quad { z_min, z_max, area });
+                let (sa, sb) = (shared(r, i, a), shared(r, i + 1, b));
+                let (sc, sd) = (shared(r + 1, i + 1, c), shared(r + 1, i, d));
+                let counts = [!(sa && sb && sc), !(sa && sc && sd)];
+                let area = 0.5
+                    * (if counts[0] { double_area(a, b, c) } else { 0.0 }
+                        + if counts[1] { double_area(a, c, d) } else { 0.0 });
+                s.quads.push(Quad {
+                    z_min,
+                    z_max,
+                    area,
+                    counts,
+                });
             }
         }
         s
@@ -93,8 +114,12 @@ impl WetSurface {
                 full += q.area;
             } else {
                 let [a, b, c, d] = self.corners(k / per_row, k % per_row);
-                clip_triangle(a, b, c, draft, &mut cut);
-                clip_triangle(a, c, d, draft, &mut cut);
+                if q.counts[0] {
+                    clip_triangle(a, b, c, draft, &mut cut);
+                }
+                if q.counts[1] {
+                    clip_triangle(a, c, d, draft, &mut cut);
+                }
             }
         }
         full + cut.area()

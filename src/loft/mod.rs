@@ -481,6 +481,8 @@ struct MeshBuilder<'a> {
     deck: Vec<u32>,
     /// Per row: the keel's centreline vertex at the height of the first girth point.
     keel: Vec<u32>,
+    /// Per vertex: used by both sides.
+    shared: Vec<bool>,
 }
 
 impl<'a> MeshBuilder<'a> {
@@ -492,6 +494,7 @@ impl<'a> MeshBuilder<'a> {
             p: Vec::new(),
             deck: Vec::new(),
             keel: Vec::new(),
+            shared: Vec::new(),
         }
     }
 
@@ -500,6 +503,7 @@ impl<'a> MeshBuilder<'a> {
         // stays well inside u32.
         let i = self.mesh.vertices.len() as u32;
         self.mesh.vertices.push(v);
+        self.shared.push(false);
         i
     }
 
@@ -530,50 +534,27 @@ impl<'a> MeshBuilder<'a> {
         }
     }
 
-    /// Numbers the port side: mirror images, sharing the starboard vertex on the
-    /// centreline where the starboard surface ends there: on the edge of the grid (keel,
-    /// sheer, end sections) or beside a triangle that lies on the centreline (dropped from
-    /// both sides, see [`MeshBuilder::pair`]). Inside the surface, where a section touches
-    /// the centreline and its neighbours do not (the hull pinched to nothing at one station),
+    /// Numbers the port side: mirror images, except where a point on the centreline lies
+    /// on the edge of the grid (keel, sheer, end sections): there the starboard surface ends
+    /// and both sides share the vertex. Inside the grid, where a section touches the
+    /// centreline and its neighbours do not (the hull pinched to nothing at one station),
     /// each side keeps its own vertex, so that every edge still has exactly two triangles.
     fn port(&mut self) {
         let loft = self.loft;
         let g = loft.girth;
         let rows = loft.rows();
-        let on = |r: usize, i: usize| loft.points[r * g + i][1] == 0.0;
-        let flat = |t: [(usize, usize); 3]| t.iter().all(|&(r, i)| on(r, i));
-        let mut shared = vec![false; self.mesh.vertices.len()];
-        for r in 0..rows {
-            for i in 0..g {
-                if !on(r, i) {
-                    continue;
-                }
-                let edge = r == 0 || r + 1 == rows || i == 0 || i + 1 == g;
-                let boundary = edge
-                    || [
-                        [(r, i), (r, i + 1), (r + 1, i + 1)],
-                        [(r, i), (r + 1, i + 1), (r + 1, i)],
-                        [(r, i - 1), (r, i), (r + 1, i)],
-                        [(r - 1, i), (r, i + 1), (r, i)],
-                        [(r - 1, i - 1), (r - 1, i), (r, i)],
-                        [(r - 1, i - 1), (r, i), (r, i - 1)],
-                    ]
-                    .into_iter()
-                    .any(flat);
-                if boundary {
-                    shared[self.s[r * g + i] as usize] = true;
-                }
-            }
-        }
         self.p = Vec::with_capacity(self.s.len());
         for k in 0..self.s.len() {
             let q = loft.points[k];
-            let idx = if q[1] == 0.0 && shared[self.s[k] as usize] {
+            let (r, i) = (k / g, k % g);
+            let edge = r == 0 || r + 1 == rows || i == 0 || i + 1 == g;
+            let idx = if q[1] == 0.0 && edge {
+                self.shared[self.s[k] as usize] = true;
                 self.s[k]
-            } else if k % g > 0 && self.s[k] == self.s[k - 1] {
+            } else if i > 0 && self.s[k] == self.s[k - 1] {
                 self.p[k - 1]
             } else {
-                // −0.0 would make the centreline test above miss; keep an exact 0.
+                // −0.0 would fail the centreline tests; keep an exact 0.
                 let y = if q[1] == 0.0 { 0.0 } else { -q[1] };
                 self.add([q[0], y, q[2]])
             };
@@ -592,7 +573,9 @@ impl<'a> MeshBuilder<'a> {
                 let idx = if q[1] == 0.0 {
                     self.s[r * g + end]
                 } else {
-                    self.add([q[0], 0.0, q[2]])
+                    let v = self.add([q[0], 0.0, q[2]]);
+                    self.shared[v as usize] = true;
+                    v
                 };
                 if keel {
                     self.keel.push(idx);
@@ -644,13 +627,13 @@ impl<'a> MeshBuilder<'a> {
         }
     }
 
-    /// Adds a starboard triangle and its port mirror image, unless the triangle lies on the
-    /// centreline (a stem, a skeg): there both sides are the same triangle, wound oppositely,
-    /// and together they bound nothing.
+    /// Adds a starboard triangle and its port mirror image, unless all its corners are
+    /// shared (on the centreline at the edge of the grid, as between the keel and a
+    /// knife-edge stem): there both sides are the same triangle, wound oppositely, and
+    /// together they bound nothing.
     #[inline]
     fn pair(&mut self, starboard: [u32; 3], port: [u32; 3]) {
-        let v = &self.mesh.vertices;
-        if starboard.iter().all(|&k| v[k as usize][1] == 0.0) {
+        if starboard.iter().all(|&k| self.shared[k as usize]) {
             return;
         }
         self.push(starboard);
@@ -659,40 +642,26 @@ impl<'a> MeshBuilder<'a> {
 
     /// Caps end row r: the half section closed by the centreline, triangulated in its
     /// plane, and its mirror image. The ring runs from the keel's centreline vertex through
-    /// the girth points to the deck's; girth points that lie on the centreline at either end
-    /// (a skeg, a deck meeting the centreline) are shared by both sides already and are left
-    /// out. A row entirely on the centreline (a knife-edge stem) gets no cap. `aft` flips the
-    /// orientation so that the normal points out of the hull (−x aft, +x forward).
+    /// the girth points to the deck's. Wherever the section touches the centreline in
+    /// between (a skeg, a curve that dips to y = 0), the ring is split there into parts,
+    /// each closed along the centreline; a part lying on the centreline (a knife-edge stem,
+    /// a run of centreline points) needs no cap, as both sides share it already. `aft` flips
+    /// the orientation so that the normal points out of the hull (−x aft, +x forward).
     fn end_cap(&mut self, r: usize, aft: bool) {
         let g = self.loft.girth;
-        let row = self.loft.row(r);
-        let lead = row.iter().take_while(|q| q[1] == 0.0).count();
-        if lead == g {
-            return;
-        }
-        let trail = row.iter().rev().take_while(|q| q[1] == 0.0).count();
-        let first = lead.saturating_sub(1);
-        let last = g - trail.max(1);
         let mut ring: Vec<u32> = Vec::with_capacity(g + 2);
         let mut port: Vec<u32> = Vec::with_capacity(g + 2);
         let mut add = |v: u32, pv: u32| {
-            if ring.last() != Some(&v) && ring.first() != Some(&v) {
+            if ring.last() != Some(&v) {
                 ring.push(v);
                 port.push(pv);
             }
         };
-        if lead == 0 {
-            add(self.keel[r], self.keel[r]);
-        }
-        for i in first..=last {
+        add(self.keel[r], self.keel[r]);
+        for i in 0..g {
             add(self.s_at(r, i), self.p_at(r, i));
         }
-        if trail == 0 {
-            add(self.deck[r], self.deck[r]);
-        }
-        if ring.len() < 3 {
-            return;
-        }
+        add(self.deck[r], self.deck[r]);
         let coords: Vec<[f64; 2]> = ring
             .iter()
             .map(|&v| {
@@ -700,14 +669,22 @@ impl<'a> MeshBuilder<'a> {
                 [q[1], q[2]]
             })
             .collect();
+        let on_centreline: Vec<usize> = (0..ring.len()).filter(|&k| coords[k][0] == 0.0).collect();
         let tol = self.loft.weld_tolerance;
-        for [a, b, c] in cap::triangulate(&coords, tol * tol) {
-            if aft {
-                self.push([ring[a], ring[c], ring[b]]);
-                self.push([port[a], port[b], port[c]]);
-            } else {
-                self.push([ring[a], ring[b], ring[c]]);
-                self.push([port[a], port[c], port[b]]);
+        for w in on_centreline.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if b - a < 2 {
+                continue;
+            }
+            for [i, j, k] in cap::triangulate(&coords[a..=b], tol * tol) {
+                let (i, j, k) = (a + i, a + j, a + k);
+                if aft {
+                    self.push([ring[i], ring[k], ring[j]]);
+                    self.push([port[i], port[j], port[k]]);
+                } else {
+                    self.push([ring[i], ring[j], ring[k]]);
+                    self.push([port[i], port[k], port[j]]);
+                }
             }
         }
     }

@@ -1,0 +1,203 @@
+//! A box barge with a bilge, exactly polynomial (hand-set control points), against its closed
+//! forms to 1e-9; uneven and odd station spacing; the errors of hydrostatics.
+
+mod hydro_common;
+
+use hullfit::fitted::FittedHull;
+use hullfit::hull::{Hull, Station};
+use hullfit::hydro::{HydroError, HydroModel, hydrostatics};
+
+const L: f64 = 50.0;
+const HALF_B: f64 = 5.0;
+const DEPTH: f64 = 4.0;
+const R: f64 = 1.5;
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// Half-section area, its moment about the baseline and the waterline half-breadth below
+/// z = d of the section: bottom to (b − r, 0), the quadratic Bézier (b − r, 0), (b, 0), (b, r)
+/// [y = b − r(1 − s)², z = r s²], the side x = b up to the deck.
+fn section(d: f64) -> (f64, f64, f64) {
+    let (b, r) = (HALF_B, R);
+    if d >= r {
+        // Bilge: ∫ y dz = br − r²/6, ∫ y z dz = br²/2 − r³/30; side: b(d − r), b(d² − r²)/2.
+        (b * d - r * r / 6.0, b * d * d / 2.0 - r.powi(3) / 30.0, b)
+    } else {
+        let s = (d / r).sqrt();
+        let a = 2.0
+            * r
+            * (b * s * s / 2.0 - r * (s * s / 2.0 - 2.0 * s.powi(3) / 3.0 + s.powi(4) / 4.0));
+        let m = 2.0
+            * r
+            * r
+            * (b * s.powi(4) / 4.0
+                - r * (s.powi(4) / 4.0 - 2.0 * s.powi(5) / 5.0 + s.powi(6) / 6.0));
+        (a, m, b - r * (1.0 - s).powi(2))
+    }
+}
+
+/// The barge with its stations at `xs` (all the same section).
+fn barge_at(xs: &[f64]) -> Hull {
+    let mut hull = hydro_common::parabolic_bilge_barge(L, HALF_B, DEPTH, R, 2);
+    let st = hull.stations[0].clone();
+    hull.stations = xs.iter().map(|&x| Station { x, ..st.clone() }).collect();
+    hull
+}
+
+#[test]
+fn barge_is_exact_to_1e_9_for_any_station_spacing() {
+    let spacings: [Vec<f64>; 3] = [
+        (0..=10).map(|k| 5.0 * k as f64).collect(),
+        vec![0.0, 1.0, 3.0, 7.0, 12.0, 20.0, 28.0, 40.0, 45.0, 50.0],
+        vec![0.0, 2.5, 5.0, 15.0, 25.0, 35.0, 45.0, 47.5, 50.0],
+    ];
+    for xs in &spacings {
+        let hull = barge_at(xs);
+        let fitted = FittedHull::new(&hull);
+        assert_eq!(fitted.failures().count(), 0);
+        let model = HydroModel::new(&hull, &fitted).unwrap();
+        for d in [0.3, 1.0, R, 2.0, 3.0, DEPTH] {
+            let h = model.at(d).unwrap();
+            let (a, m, y) = section(d);
+            let v = 2.0 * a * L;
+            let i_t = 2.0 / 3.0 * y.powi(3) * L;
+            let i_l = 2.0 * y * L.powi(3) / 12.0;
+            let beam = 2.0 * HALF_B;
+            let checks = [
+                ("volume", h.volume, v),
+                ("lcb", h.lcb, L / 2.0),
+                ("vcb", h.vcb, m / a),
+                ("wpa", h.wpa, 2.0 * y * L),
+                ("lcf", h.lcf, L / 2.0),
+                ("bmt", h.bmt, i_t / v),
+                ("bml", h.bml, i_l / v),
+                ("kmt", h.kmt, m / a + i_t / v),
+                ("cb", h.cb, v / (L * beam * d)),
+                ("cm", h.cm, 2.0 * a / (beam * d)),
+                ("cp", h.cp, 1.0),
+                ("cwp", h.cwp, 2.0 * y / beam),
+                ("midship_area", h.midship_area, 2.0 * a),
+                ("lwl", h.lwl, L),
+                ("bwl", h.bwl, 2.0 * y),
+            ];
+            for (k, got, want) in checks {
+                let e = rel(got, want);
+                assert!(
+                    e < 1e-9,
+                    "{} stations, T = {d}: {k} {got} vs {want} ({e:.2e})",
+                    xs.len()
+                );
+            }
+            // Density 1.0 in this file, and metres.
+            assert!(rel(h.displacement, v) < 1e-15);
+            assert!(rel(h.tpc.unwrap(), 2.0 * y * L / 100.0) < 1e-9);
+            println!(
+                "{} stations, T = {d}: V {:.9} KB {:.9} BMt {:.9} BMl {:.9}",
+                xs.len(),
+                h.volume,
+                h.vcb,
+                h.bmt,
+                h.bml
+            );
+        }
+    }
+}
+
+#[test]
+fn barge_wetted_surface_is_the_girth_times_the_length_plus_the_transoms() {
+    let hull = barge_at(&(0..=10).map(|k| 5.0 * k as f64).collect::<Vec<_>>());
+    let fitted = FittedHull::new(&hull);
+    for d in [2.0, 3.5] {
+        let h = hydrostatics(&hull, &fitted, d).unwrap();
+        // Arc of the Bézier bilge: 2r ∫ √((1 − s)² + s²) ds = r (1 + (√2/2) ln(1 + √2)).
+        let arc =
+            R * (1.0 + std::f64::consts::SQRT_2 / 2.0 * (1.0 + std::f64::consts::SQRT_2).ln());
+        let girth = (HALF_B - R) + arc + (d - R);
+        let (a, _, _) = section(d);
+        let exact = 2.0 * L * girth + 2.0 * (2.0 * a);
+        let e = rel(h.wetted_surface, exact);
+        println!(
+            "T = {d}: wetted surface {:.6} vs {exact:.6} ({e:.2e})",
+            h.wetted_surface
+        );
+        // The mesh's girth polygon (100 segments) is a little shorter than the bilge arc.
+        assert!(e < 1e-4 && h.wetted_surface < exact, "{e}");
+    }
+}
+
+#[test]
+fn hydrostatics_errors_name_the_problem() {
+    let mut hull = Hull::default();
+    let fitted = FittedHull::new(&hull);
+    assert_eq!(
+        HydroModel::new(&hull, &fitted).unwrap_err(),
+        HydroError::TooFewStations { count: 0 }
+    );
+    hull.stations
+        .push(Station::new(0.0, vec![[0.0, 0.0], [1.0, 1.0]]));
+    let fitted = FittedHull::new(&hull);
+    let e = HydroModel::new(&hull, &fitted).unwrap_err();
+    assert_eq!(e, HydroError::TooFewStations { count: 1 });
+    assert!(e.to_string().contains("at least 2 stations"), "{e}");
+
+    let mut hull = barge_at(&[0.0, 10.0, 20.0]);
+    hull.stations[1] = Station::new(10.0, vec![[1.0, 1.0]]);
+    hull.stations[1].name = Some("MID".into());
+    let fitted = FittedHull::new(&hull);
+    let e = HydroModel::new(&hull, &fitted).unwrap_err();
+    assert!(
+        matches!(&e, HydroError::StationFit { index: 1, name, .. } if name == "MID"),
+        "{e:?}"
+    );
+    assert!(
+        e.to_string().contains("station MID") && e.to_string().contains("x = 10"),
+        "{e}"
+    );
+
+    let hull = barge_at(&[0.0, 10.0, 20.0]);
+    let fitted = FittedHull::new(&hull);
+    let model = HydroModel::new(&hull, &fitted).unwrap();
+    assert!(matches!(model.at(0.0), Err(HydroError::Dry { .. })));
+    assert!(matches!(model.at(-1.0), Err(HydroError::Dry { .. })));
+    assert!(matches!(model.at(f64::NAN), Err(HydroError::Draft { .. })));
+    assert!(matches!(
+        model.at(f64::INFINITY),
+        Err(HydroError::Draft { .. })
+    ));
+    let e = model.at(DEPTH + 1.0).unwrap_err();
+    assert!(matches!(e, HydroError::Submerged { .. }), "{e:?}");
+    assert!(e.to_string().contains("under water"), "{e}");
+    // Just above the keel: tiny but finite and positive everything.
+    let h = model.at(1e-9).unwrap();
+    assert!(
+        h.volume > 0.0 && h.bmt.is_finite() && h.bml.is_finite() && h.cb.is_finite(),
+        "{h:?}"
+    );
+
+    let mut hull = barge_at(&[0.0, 10.0, 20.0]);
+    hull.stations[2].x = 10.0;
+    let fitted = FittedHull::new(&hull);
+    let e = HydroModel::new(&hull, &fitted).unwrap_err();
+    assert!(matches!(e, HydroError::StationOrder { .. }), "{e:?}");
+}
+
+#[test]
+fn coefficients_use_lwl_and_bwl_without_design_data() {
+    let mut hull = barge_at(&[0.0, 25.0, 50.0]);
+    hull.design.lpp = None;
+    hull.design.beam = None;
+    let fitted = FittedHull::new(&hull);
+    let h = hydrostatics(&hull, &fitted, 1.0).unwrap();
+    let (a, _, y) = section(1.0);
+    assert!(
+        rel(h.cb, 2.0 * a * L / (L * 2.0 * y * 1.0)) < 1e-9,
+        "{}",
+        h.cb
+    );
+    assert!(rel(h.cwp, 1.0) < 1e-9, "{}", h.cwp);
+    // Without lpp the midship section is the largest one.
+    assert!(rel(h.midship_area, 2.0 * a) < 1e-9);
+    assert!(rel(h.mct.unwrap(), h.volume * h.bml / (100.0 * L)) < 1e-9);
+}

@@ -1,0 +1,201 @@
+//! `hullfit hydro` as a real process: JSON and CSV parsed back and compared with the library,
+//! the human table, and the exit codes of bad arguments and bad hulls.
+
+mod hydro_common;
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+use hullfit::fitted::FittedHull;
+use hullfit::hull::{Station, Units, load_hull, to_toml_string};
+use hullfit::hydro::{hydrostatics, table::KEYS};
+use serde_json::Value;
+
+fn hullfit(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hullfit"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("runs hullfit")
+}
+
+fn code(o: &Output) -> i32 {
+    o.status.code().expect("exit code")
+}
+
+fn out(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn err(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn write_hull(dir: &Path, name: &str, hull: &hullfit::hull::Hull) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, to_toml_string(hull)).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+#[test]
+fn json_at_the_design_draft_has_every_key_and_the_library_values() {
+    let o = hullfit(&["hydro", "hulls/wigley.toml", "--json"]);
+    assert_eq!(code(&o), 0, "{}", err(&o));
+    let v: Value = serde_json::from_str(&out(&o)).unwrap();
+    let obj = v.as_object().expect("one object");
+    let keys: Vec<&str> = obj.keys().map(String::as_str).collect();
+    let mut want: Vec<&str> = KEYS.to_vec();
+    let mut got = keys.clone();
+    want.sort_unstable();
+    got.sort_unstable();
+    assert_eq!(got, want);
+    let hull = load_hull(&Path::new(env!("CARGO_MANIFEST_DIR")).join("hulls/wigley.toml")).unwrap();
+    let h = hydrostatics(&hull, &FittedHull::new(&hull), 6.25).unwrap();
+    let lib = serde_json::to_value(h).unwrap();
+    for k in KEYS {
+        let (a, b) = (obj[k].as_f64().unwrap(), lib[k].as_f64().unwrap());
+        assert!((a - b).abs() <= 1e-15 * b.abs(), "{k}: {a} vs {b}");
+    }
+    assert!((obj["volume"].as_f64().unwrap() / 2777.7778 - 1.0).abs() < 5e-4);
+}
+
+#[test]
+fn json_and_csv_tables_over_drafts() {
+    let o = hullfit(&["hydro", "hulls/barge.toml", "--drafts", "1:4:0.5", "--json"]);
+    assert_eq!(code(&o), 0, "{}", err(&o));
+    let v: Value = serde_json::from_str(&out(&o)).unwrap();
+    let rows = v.as_array().expect("an array with --drafts");
+    assert_eq!(rows.len(), 7);
+    let drafts: Vec<f64> = rows.iter().map(|r| r["draft"].as_f64().unwrap()).collect();
+    assert_eq!(drafts, vec![1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0]);
+
+    let o = hullfit(&["hydro", "hulls/barge.toml", "--drafts", "1:4:0.5", "--csv"]);
+    assert_eq!(code(&o), 0, "{}", err(&o));
+    let text = out(&o);
+    let mut lines = text.lines();
+    assert_eq!(lines.next().unwrap(), KEYS.join(","));
+    let body: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|c| c.parse::<f64>().unwrap()).collect())
+        .collect();
+    assert_eq!(body.len(), 7);
+    for (row, json) in body.iter().zip(rows) {
+        assert_eq!(row.len(), KEYS.len());
+        for (k, x) in KEYS.iter().zip(row) {
+            // serde_json's default float parsing may be off by an ulp.
+            let j = json[k].as_f64().unwrap();
+            assert!((x - j).abs() <= 1e-15 * j.abs(), "{k}: {x} vs {j}");
+        }
+    }
+    // Volume grows with draft.
+    assert!(body.windows(2).all(|w| w[1][1] > w[0][1]));
+}
+
+#[test]
+fn human_table_has_units_and_aligned_columns() {
+    let o = hullfit(&["hydro", "hulls/workboat.toml"]);
+    assert_eq!(code(&o), 0, "{}", err(&o));
+    let s = out(&o);
+    assert!(s.starts_with("Hard-chine workboat: hydrostatics"), "{s}");
+    assert!(
+        s.contains("volume") && s.contains("m^3") && s.contains("t/cm"),
+        "{s}"
+    );
+    let o = hullfit(&["hydro", "hulls/workboat.toml", "--drafts", "0.3:0.9:0.1"]);
+    assert_eq!(code(&o), 0, "{}", err(&o));
+    let s = out(&o);
+    let lines: Vec<&str> = s
+        .lines()
+        .skip_while(|l| !l.trim_start().starts_with("draft"))
+        .collect();
+    assert_eq!(lines.len(), 2 + 7, "{s}");
+    assert!(
+        lines[1].contains("[m^3]") && lines[1].contains("[t]"),
+        "{}",
+        lines[1]
+    );
+    let width = lines[0].len();
+    assert!(
+        lines.iter().all(|l| l.len() == width),
+        "columns line up:\n{s}"
+    );
+}
+
+#[test]
+fn units_other_than_metres_give_null_tpc_and_mct() {
+    let dir = tempfile::tempdir().unwrap();
+    let hull = hydro_common::scaled(&hydro_common::wigley_classic(), 1000.0, Units::Millimetre);
+    let p = write_hull(dir.path(), "mm.toml", &hull);
+    let o = hullfit(&["hydro", &p, "--json"]);
+    assert_eq!(code(&o), 0, "{}", err(&o));
+    let v: Value = serde_json::from_str(&out(&o)).unwrap();
+    assert!(v["tpc"].is_null() && v["mct"].is_null(), "{v}");
+    assert!(v["cb"].as_f64().unwrap() > 0.44);
+    let o = hullfit(&["hydro", &p, "--csv"]);
+    let row = out(&o).lines().nth(1).unwrap().to_string();
+    let cells: Vec<&str> = row.split(',').collect();
+    assert_eq!(cells[15], "", "{row}");
+    assert_eq!(cells[16], "", "{row}");
+    let o = hullfit(&["hydro", &p]);
+    assert!(out(&o).contains("mm^3"), "{}", out(&o));
+}
+
+#[test]
+fn usage_and_data_errors_exit_with_the_contract_codes() {
+    let dir = tempfile::tempdir().unwrap();
+    // No design draft and no --draft: usage, saying what to pass.
+    let mut hull = hydro_common::wigley_classic();
+    hull.design.draft = None;
+    let p = write_hull(dir.path(), "nodraft.toml", &hull);
+    let o = hullfit(&["hydro", &p]);
+    assert_eq!(code(&o), 2, "{}", err(&o));
+    assert!(
+        err(&o).contains("--draft") && err(&o).contains("--drafts"),
+        "{}",
+        err(&o)
+    );
+    let o = hullfit(&["hydro", &p, "--draft", "3"]);
+    assert_eq!(code(&o), 0, "{}", err(&o));
+
+    for bad in ["1:2", "1:x:0.5", "1:2:0", "3:1:0.5"] {
+        let o = hullfit(&["hydro", "hulls/wigley.toml", "--drafts", bad]);
+        assert_eq!(code(&o), 2, "{bad}: {}", err(&o));
+        assert!(err(&o).contains("--drafts"), "{}", err(&o));
+    }
+    let o = hullfit(&["hydro", "hulls/wigley.toml", "--draft", "-1"]);
+    assert_eq!(code(&o), 2, "{}", err(&o));
+    assert!(err(&o).contains("keel"), "{}", err(&o));
+    let o = hullfit(&[
+        "hydro",
+        "hulls/wigley.toml",
+        "--draft",
+        "1",
+        "--drafts",
+        "1:2:1",
+    ]);
+    assert_eq!(code(&o), 2);
+    let o = hullfit(&["hydro", "hulls/wigley.toml", "--json", "--csv"]);
+    assert_eq!(code(&o), 2);
+
+    // One station: data error.
+    let mut one = hydro_common::wigley_classic();
+    one.stations.truncate(1);
+    let p = write_hull(dir.path(), "one.toml", &one);
+    let o = hullfit(&["hydro", &p]);
+    assert_eq!(code(&o), 65, "{}", err(&o));
+    assert!(err(&o).contains("at least 2"), "{}", err(&o));
+
+    // A station that cannot be fitted: data error naming it.
+    let mut bad = hydro_common::wigley_classic();
+    bad.stations[4] = Station {
+        name: Some("ST4bad".into()),
+        ..Station::new(20.0, vec![[1.0, 1.0], [1.0, 1.0]])
+    };
+    let p = write_hull(dir.path(), "bad.toml", &bad);
+    let o = hullfit(&["hydro", &p]);
+    assert!(code(&o) == 65, "{}: {}", code(&o), err(&o));
+    assert!(err(&o).contains("ST4bad"), "{}", err(&o));
+
+    // A missing file: I/O error.
+    let o = hullfit(&["hydro", "no/such/hull.toml"]);
+    assert_eq!(code(&o), 74, "{}", err(&o));
+}
