@@ -1,0 +1,431 @@
+//! What a body plan shows and where, in drawing coordinates shared by the SVG and the DXF.
+//!
+//! Drawing coordinates: X transverse (positive to the right, i.e. forward sections at +y, aft
+//! sections mirrored to −y), Y vertical (height above the baseline), both in hull units.
+
+use crate::fitted::FittedHull;
+use crate::hull::Hull;
+use crate::spline::{Section, Vec2};
+
+use super::ExportError;
+
+/// Options of the body plan drawings (SVG and DXF).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BodyPlanOptions {
+    /// Overlay the offsets (the stations' fit points).
+    pub points: bool,
+    /// Add each piece's control polygon.
+    pub control: bool,
+    /// SVG only: pixels per metre of hull. `None` picks the smallest of 1, 2, 2.5 or 5 × 10^k
+    /// that makes the full breadth of the drawing at least [`AUTO_WIDTH_PX`] pixels wide.
+    pub px_per_metre: Option<f64>,
+    /// Spacing of the waterline and buttock grid, in hull units. `None` picks 1, 2 or 5 × 10^k
+    /// metres, giving 4 to 10 waterlines over the drawing's height.
+    pub grid_step: Option<f64>,
+}
+
+/// The full breadth (both sides) the automatic SVG scale reaches at least, in pixels. The SVG
+/// backend rounds coordinates to whole pixels; at this size that is at most 1/8000 of the
+/// breadth, invisible at any zoom that shows the whole drawing.
+pub const AUTO_WIDTH_PX: f64 = 4000.0;
+
+/// Which half of the body plan a section is drawn in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    /// Stations aft of midship: left of the centreline, mirrored (y → −y).
+    Aft,
+    /// Stations forward of midship: right of the centreline.
+    Forward,
+}
+
+impl Side {
+    /// The factor applied to y: −1 on the aft side, +1 forward.
+    pub fn sign(self) -> f64 {
+        match self {
+            Side::Aft => -1.0,
+            Side::Forward => 1.0,
+        }
+    }
+}
+
+/// One section as drawn: a station on one side. A station at midship is drawn on both sides,
+/// as lines plans do, and so appears twice.
+#[derive(Debug, Clone)]
+pub(crate) struct DrawnCurve<'a> {
+    /// Index into the hull's stations.
+    pub station: usize,
+    /// The station's display name.
+    pub name: String,
+    /// The half it is drawn in.
+    pub side: Side,
+    /// The fitted curve, in hull coordinates (y, z).
+    pub section: &'a Section,
+    /// The fitted girth length (chooses the sampling density).
+    pub arc_length: f64,
+}
+
+impl DrawnCurve<'_> {
+    /// A hull point (y, z) in drawing coordinates.
+    pub fn map(&self, p: Vec2) -> Vec2 {
+        [self.side.sign() * p[0], p[1]]
+    }
+}
+
+/// A text label placed in drawing coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Label {
+    /// The text.
+    pub text: String,
+    /// Where the text starts (Forward side) or ends (Aft side), on its baseline.
+    pub at: Vec2,
+    /// Which way the text runs from `at`: Forward = rightwards, Aft = leftwards.
+    pub side: Side,
+    /// The point labelled; a leader is drawn to it when the label had to move up.
+    pub target: Vec2,
+    /// True when the label sits above its first choice, so a leader line is needed.
+    pub leader: bool,
+}
+
+/// Axis-aligned rectangle (min, max) in drawing coordinates.
+pub(crate) type Rect = (Vec2, Vec2);
+
+/// Everything both body plan outputs draw, in drawing coordinates.
+#[derive(Debug, Clone)]
+pub(crate) struct Plan<'a> {
+    /// The sections to draw, station order, a midship station once per side.
+    pub curves: Vec<DrawnCurve<'a>>,
+    /// Stations not drawn: (name, why).
+    pub skipped: Vec<(String, String)>,
+    /// The x of midship that splits aft from forward.
+    pub midship: f64,
+    /// Largest |X| of the geometry drawn (curves, and points/control polygons when shown).
+    pub half_width: f64,
+    /// The lowest Y drawn (0 or below: the baseline is always drawn).
+    pub y_lo: f64,
+    /// The highest Y of the geometry (including the design waterline and depth).
+    pub y_hi: f64,
+    /// Waterline/buttock grid spacing, in hull units.
+    pub grid_step: f64,
+    /// Text height of the station labels, in hull units.
+    pub text_height: f64,
+    /// The station labels.
+    pub labels: Vec<Label>,
+}
+
+impl Plan<'_> {
+    /// The grid half-width: the geometry rounded out to the next grid line.
+    pub fn grid_half_width(&self) -> f64 {
+        (self.half_width / self.grid_step).ceil().max(1.0) * self.grid_step
+    }
+
+    /// The grid top: the geometry rounded up to the next grid line.
+    pub fn grid_top(&self) -> f64 {
+        (self.y_hi / self.grid_step).ceil().max(1.0) * self.grid_step
+    }
+
+    /// The grid bottom: the baseline, or lower if the hull goes below it.
+    pub fn grid_bottom(&self) -> f64 {
+        (self.y_lo / self.grid_step).floor().min(0.0) * self.grid_step
+    }
+
+    /// The heights of the grid's waterlines, bottom to top (the baseline included).
+    pub fn waterlines(&self) -> Vec<f64> {
+        grid_values(self.grid_bottom(), self.grid_top(), self.grid_step)
+    }
+
+    /// The X of the grid's buttock lines, left to right (the centreline included).
+    pub fn buttocks(&self) -> Vec<f64> {
+        let w = self.grid_half_width();
+        grid_values(-w, w, self.grid_step)
+    }
+
+    /// The bounding rectangle of the labels (None without labels).
+    pub fn labels_rect(&self) -> Option<Rect> {
+        self.labels
+            .iter()
+            .map(|l| label_rect(l, self.text_height))
+            .reduce(union)
+    }
+}
+
+/// `lo, lo + step, …` up to `hi`, computed from integer multiples so there is no drift.
+fn grid_values(lo: f64, hi: f64, step: f64) -> Vec<f64> {
+    let first = (lo / step).round() as i64;
+    let last = (hi / step).round() as i64;
+    (first..=last).map(|k| k as f64 * step).collect()
+}
+
+/// The smallest of 1, 2, 2.5, 5 × 10^k that is ≥ `v` (v > 0).
+pub(crate) fn nice_scale_up(v: f64) -> f64 {
+    nice_up(v, &[1.0, 2.0, 2.5, 5.0, 10.0])
+}
+
+/// The smallest of 1, 2, 5 × 10^k that is ≥ `v` (v > 0).
+pub(crate) fn nice_step_up(v: f64) -> f64 {
+    nice_up(v, &[1.0, 2.0, 5.0, 10.0])
+}
+
+fn nice_up(v: f64, mantissas: &[f64]) -> f64 {
+    let e = 10f64.powf(v.log10().floor());
+    // Round-off in log10 can leave v/e just above a mantissa that it equals: allow 1e-9.
+    let m = mantissas
+        .iter()
+        .copied()
+        .find(|&m| m * e >= v * (1.0 - 1e-9))
+        .unwrap_or(10.0);
+    m * e
+}
+
+/// The union of two rectangles.
+pub(crate) fn union(a: Rect, b: Rect) -> Rect {
+    (
+        [a.0[0].min(b.0[0]), a.0[1].min(b.0[1])],
+        [a.1[0].max(b.1[0]), a.1[1].max(b.1[1])],
+    )
+}
+
+/// Estimated width of a sans-serif text of height `h` (average glyph 0.6 em): used to keep
+/// labels apart and inside the canvas; generous, so real fonts fit.
+pub(crate) fn text_width(text: &str, h: f64) -> f64 {
+    0.6 * h * text.chars().count() as f64
+}
+
+/// The rectangle a label covers.
+pub(crate) fn label_rect(l: &Label, h: f64) -> Rect {
+    let w = text_width(&l.text, h);
+    let (x0, x1) = match l.side {
+        Side::Forward => (l.at[0], l.at[0] + w),
+        Side::Aft => (l.at[0] - w, l.at[0]),
+    };
+    // Descenders reach 0.25 h below the baseline.
+    ([x0, l.at[1] - 0.25 * h], [x1, l.at[1] + h])
+}
+
+fn overlaps(a: &Rect, b: &Rect) -> bool {
+    a.0[0] < b.1[0] && b.0[0] < a.1[0] && a.0[1] < b.1[1] && b.0[1] < a.1[1]
+}
+
+/// Places each station's name just above the upper end of its curve, outboard. Where that
+/// spot is taken (sections of a parallel middle body end at the same deck edge), the label
+/// moves up by whole rows until it is free and gets a leader line to its curve.
+fn place_labels(curves: &[DrawnCurve], h: f64) -> Vec<Label> {
+    let gap = 0.3 * h;
+    let row = 1.4 * h;
+    let mut placed: Vec<(Label, Rect)> = Vec::with_capacity(curves.len());
+    for c in curves {
+        let end = c.map(c.section.end());
+        let sign = c.side.sign();
+        let base = [end[0] + sign * gap, end[1] + gap];
+        let mut k = 0usize;
+        let label = loop {
+            let at = [base[0], base[1] + k as f64 * row];
+            let label = Label {
+                text: c.name.clone(),
+                at,
+                side: c.side,
+                target: end,
+                leader: k > 0,
+            };
+            let r = label_rect(&label, h);
+            // Also keep clear of the other side's labels across the centreline.
+            if k > curves.len() || !placed.iter().any(|(_, q)| overlaps(&r, q)) {
+                break (label, r);
+            }
+            k += 1;
+        };
+        placed.push(label);
+    }
+    placed.into_iter().map(|(l, _)| l).collect()
+}
+
+/// Splits the stations into sides, measures the geometry and places the labels.
+pub(crate) fn plan<'a>(
+    hull: &Hull,
+    fitted: &'a FittedHull,
+    opts: &BodyPlanOptions,
+) -> Result<Plan<'a>, ExportError> {
+    if fitted.stations.len() != hull.stations.len() {
+        return Err(ExportError::Mismatch {
+            stations: hull.stations.len(),
+            fitted: fitted.stations.len(),
+        });
+    }
+    if let Some(step) = opts.grid_step
+        && !(step > 0.0 && step.is_finite())
+    {
+        return Err(ExportError::Option(format!(
+            "the grid step must be a positive length, not {step}"
+        )));
+    }
+    let (x_lo, x_hi) = hull.x_range().unwrap_or((0.0, 0.0));
+    let midship = match hull.design.lpp {
+        Some(l) if l > 0.0 && l.is_finite() => 0.5 * l,
+        _ => 0.5 * (x_lo + x_hi),
+    };
+    // A station within this distance of midship is the midship section (drawn on both sides).
+    let length = hull.design.lpp.unwrap_or(x_hi - x_lo).abs();
+    let tol = 1e-9 * length.max(midship.abs());
+
+    let mut curves = Vec::new();
+    let mut skipped = Vec::new();
+    for (i, st) in fitted.stations.iter().enumerate() {
+        let name = hull.station_name(i);
+        let fit = match &st.result {
+            Ok(f) => f,
+            Err(e) => {
+                skipped.push((name, e.to_string()));
+                continue;
+            }
+        };
+        let sides: &[Side] = if st.x < midship - tol {
+            &[Side::Aft]
+        } else if st.x > midship + tol {
+            &[Side::Forward]
+        } else {
+            &[Side::Aft, Side::Forward]
+        };
+        for &side in sides {
+            curves.push(DrawnCurve {
+                station: i,
+                name: name.clone(),
+                side,
+                section: &fit.section,
+                arc_length: fit.arc_length,
+            });
+        }
+    }
+    if curves.is_empty() {
+        let why = if skipped.is_empty() {
+            String::from(" (the hull has no stations)")
+        } else {
+            let list: Vec<String> = skipped.iter().map(|(n, e)| format!("{n}: {e}")).collect();
+            format!(" ({})", list.join("; "))
+        };
+        return Err(ExportError::NothingToDraw(why));
+    }
+
+    let mut half_width: f64 = 0.0;
+    let mut y_lo: f64 = 0.0;
+    let mut y_hi: f64 = 0.0;
+    let mut include = |p: Vec2| {
+        half_width = half_width.max(p[0].abs());
+        y_lo = y_lo.min(p[1]);
+        y_hi = y_hi.max(p[1]);
+    };
+    for c in &curves {
+        let (lo, hi) = c.section.bounding_box();
+        include(lo);
+        include(hi);
+        if opts.points {
+            hull.stations[c.station].points.iter().for_each(|&p| include(p));
+        }
+        if opts.control {
+            for piece in c.section.pieces() {
+                piece.control().iter().for_each(|&p| include(p));
+            }
+        }
+    }
+    for level in [hull.design.draft, hull.design.depth].into_iter().flatten() {
+        if level.is_finite() {
+            include([0.0, level]);
+        }
+    }
+    let metre = hull.units.metres();
+    let extent = (2.0 * half_width).max(y_hi - y_lo);
+    if !(extent > 0.0 && extent.is_finite()) {
+        return Err(ExportError::NothingToDraw(String::from(
+            " (the sections have no extent)",
+        )));
+    }
+    let grid_step = opts
+        .grid_step
+        .unwrap_or_else(|| nice_step_up((y_hi - y_lo).max(extent / 4.0) * metre / 10.0) / metre);
+    let text_height = 0.012 * extent.max(y_hi - y_lo);
+    let labels = place_labels(&curves, text_height);
+    Ok(Plan {
+        curves,
+        skipped,
+        midship,
+        half_width,
+        y_lo,
+        y_hi,
+        grid_step,
+        text_height,
+        labels,
+    })
+}
+
+/// "100.000 m": a length in hull units with a precision that suits the unit.
+pub(crate) fn length_text(v: f64, units: crate::hull::Units) -> String {
+    let decimals = match units {
+        crate::hull::Units::Millimetre => 0,
+        _ => 3,
+    };
+    format!("{v:.decimals$} {units}")
+}
+
+/// The title lines both outputs print: name, principal dimensions, midship split, skipped
+/// stations.
+pub(crate) fn title_lines(hull: &Hull, plan: &Plan) -> Vec<String> {
+    let u = hull.units;
+    let name = if hull.name.trim().is_empty() {
+        "Unnamed hull"
+    } else {
+        hull.name.trim()
+    };
+    let mut lines = vec![format!("{name}: body plan")];
+    let d = &hull.design;
+    let dims: Vec<String> = [("Lpp", d.lpp), ("B", d.beam), ("T", d.draft), ("D", d.depth)]
+        .into_iter()
+        .filter_map(|(k, v)| v.map(|v| format!("{k} {}", length_text(v, u))))
+        .collect();
+    lines.push(if dims.is_empty() {
+        String::from("Principal dimensions not given")
+    } else {
+        dims.join("    ")
+    });
+    let drawn = plan
+        .curves
+        .iter()
+        .map(|c| c.station)
+        .collect::<std::collections::BTreeSet<_>>()
+        .len();
+    lines.push(format!(
+        "{drawn} stations: aft of midship (x < {}) left of the centreline, forward right",
+        length_text(plan.midship, u)
+    ));
+    if !plan.skipped.is_empty() {
+        let list: Vec<String> = plan
+            .skipped
+            .iter()
+            .map(|(n, e)| format!("{n} ({e})"))
+            .collect();
+        lines.push(format!("Not drawn, fit failed: {}", list.join("; ")));
+    }
+    lines
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nice_numbers() {
+        assert_eq!(nice_scale_up(0.3), 0.5);
+        assert_eq!(nice_scale_up(400.0), 500.0);
+        assert_eq!(nice_scale_up(2.1), 2.5);
+        assert_eq!(nice_scale_up(100.0), 100.0);
+        assert_eq!(nice_step_up(0.625), 1.0);
+        assert_eq!(nice_step_up(2.6), 5.0);
+        assert_eq!(nice_step_up(1000.0), 1000.0);
+        assert_eq!(nice_step_up(0.011), 0.02);
+    }
+
+    #[test]
+    fn grid_values_have_no_drift() {
+        let v = grid_values(-3.0, 3.0, 0.1);
+        assert_eq!(v.len(), 61);
+        assert_eq!(v[30], 0.0);
+        assert!((v[60] - 3.0).abs() < 1e-15, "{}", v[60]);
+    }
+}

@@ -1,0 +1,69 @@
+//! Drawings for the yard: the body plan as SVG and as DXF with exact splines, and the curves of
+//! form (hydrostatic curves) as SVG.
+//!
+//! - [`body_plan_svg`]: the classic lines-plan body plan at true scale (aft sections left of the
+//!   centreline, forward sections right), with baseline, centreline, design waterline, a
+//!   waterline/buttock grid, station labels and a title block.
+//! - [`body_plan_dxf`]: the same view for CAD: every fitted piece as an exact, clamped SPLINE
+//!   entity, lines and texts on named layers.
+//! - [`curves_of_form_svg`]: any set of hydrostatic quantities against draft, one panel each.
+//!
+//! Every `write_*` function saves atomically (a temporary file in the target's directory, then
+//! a rename), so an existing drawing is never left half-written.
+
+mod atomic;
+mod curves;
+mod dxf;
+mod layout;
+mod svg;
+
+use std::path::PathBuf;
+
+pub use atomic::write_atomic;
+pub use curves::{CurveSeries, curves_of_form_svg, write_curves_of_form_svg};
+pub use dxf::{body_plan_dxf, write_body_plan_dxf};
+pub use layout::{BodyPlanOptions, Side};
+pub use svg::{body_plan_svg, write_body_plan_svg};
+
+/// Why a drawing could not be made or saved.
+#[derive(Debug, thiserror::Error)]
+pub enum ExportError {
+    /// The hull has no station with a fitted curve, so there is nothing to draw.
+    #[error("nothing to draw: no station has a fitted section{0}")]
+    NothingToDraw(String),
+    /// The fitted hull does not belong to this hull (different station counts).
+    #[error("the fits ({fitted} stations) do not match the hull ({stations} stations); refit first")]
+    Mismatch {
+        /// Stations in the hull.
+        stations: usize,
+        /// Stations in the fitted hull.
+        fitted: usize,
+    },
+    /// An option is out of range (the message says which and why).
+    #[error("invalid drawing option: {0}")]
+    Option(String),
+    /// The data for a chart is unusable (the message says which series or value).
+    #[error("invalid chart data: {0}")]
+    Data(String),
+    /// The plotting library failed while drawing.
+    #[error("drawing failed: {0}")]
+    Draw(String),
+    /// The DXF library failed while writing.
+    #[error("DXF output failed: {0}")]
+    Dxf(String),
+    /// A file could not be written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The operating system's reason.
+        source: std::io::Error,
+    },
+}
+
+impl ExportError {
+    /// True for errors of writing files (exit code 74), false for bad data or options.
+    pub fn is_io(&self) -> bool {
+        matches!(self, ExportError::Io { .. })
+    }
+}
