@@ -11,6 +11,7 @@
 pub mod cli;
 pub mod export;
 pub mod fitted;
+pub mod fsutil;
 pub mod hull;
 pub mod shapes;
 pub mod spline;
