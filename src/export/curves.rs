@@ -12,7 +12,8 @@ use std::path::Path;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::{ExportError, write_atomic};
+use super::ExportError;
+use crate::fsutil::write_atomic;
 
 /// One quantity to plot against draft.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,11 +27,15 @@ pub struct CurveSeries {
     pub values: Vec<f64>,
 }
 
-/// Panel size in pixels.
-const PANEL_W: u32 = 520;
-const PANEL_H: u32 = 600;
+/// Every size below is in units of 1/`PX` of the sheet's pixels: the sheet is drawn at twice
+/// its nominal size because the SVG backend rounds coordinates to whole pixels, and at
+/// nominal size that rounding shows as kinks in the curves.
+const PX: u32 = 2;
+/// Panel size.
+const PANEL_W: u32 = 520 * PX;
+const PANEL_H: u32 = 600 * PX;
 /// Height of the sheet title band.
-const TITLE_H: u32 = 96;
+const TITLE_H: u32 = 96 * PX;
 /// Panels per row at most.
 const COLUMNS: usize = 4;
 
@@ -83,10 +88,19 @@ pub fn curves_of_form_svg(
     let rows = series.len().div_ceil(cols);
     let width = cols as u32 * PANEL_W;
     let height = TITLE_H + rows as u32 * PANEL_H;
-    let draft_range = padded_range(drafts.iter().copied().fold(
-        (f64::INFINITY, f64::NEG_INFINITY),
-        |(lo, hi), d| (lo.min(d), hi.max(d)),
-    ));
+    let (d_lo, d_hi) = drafts
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &d| {
+            (lo.min(d), hi.max(d))
+        });
+    // The draft axis starts at the baseline, as on a hydrostatics sheet (lower if a draft is
+    // negative), with room above the deepest draft.
+    let (_, top) = padded_range((d_lo.min(0.0), d_hi));
+    let draft_range = if d_lo >= 0.0 {
+        (0.0, top)
+    } else {
+        padded_range((d_lo, d_hi))
+    };
 
     let mut out = String::new();
     {
@@ -95,18 +109,22 @@ pub fn curves_of_form_svg(
         let (head, body) = root.split_vertically(TITLE_H);
         head.draw(&Text::new(
             title.to_string(),
-            (24, 38),
-            TextStyle::from(FontDesc::new(FontFamily::SansSerif, 30.0 * 1.24, FontStyle::Bold))
-                .color(&BLACK)
-                .pos(Pos::new(HPos::Left, VPos::Center)),
+            (24 * PX as i32, 38 * PX as i32),
+            TextStyle::from(FontDesc::new(
+                FontFamily::SansSerif,
+                font(30.0),
+                FontStyle::Bold,
+            ))
+            .color(&BLACK)
+            .pos(Pos::new(HPos::Left, VPos::Center)),
         ))
         .map_err(draw_error)?;
         head.draw(&Text::new(
             format!(
                 "Curves of form: draft [{draft_unit}] up each panel, every quantity on its own horizontal scale"
             ),
-            (24, 76),
-            TextStyle::from(("sans-serif", 18.0 * 1.24).into_font())
+            (24 * PX as i32, 76 * PX as i32),
+            TextStyle::from(("sans-serif", font(18.0)).into_font())
                 .color(&RGBColor(0x40, 0x40, 0x40))
                 .pos(Pos::new(HPos::Left, VPos::Center)),
         ))
@@ -130,7 +148,12 @@ pub fn write_curves_of_form_svg(
     series: &[CurveSeries],
 ) -> Result<(), ExportError> {
     let svg = curves_of_form_svg(title, draft_unit, drafts, series)?;
-    write_atomic(path, svg.as_bytes())
+    Ok(write_atomic(path, svg.as_bytes(), false)?)
+}
+
+/// The plotters font size for an SVG font size of `nominal` (plotters writes size / 1.24).
+fn font(nominal: f64) -> f64 {
+    nominal * PX as f64 * 1.24
 }
 
 fn draw_error<E: std::error::Error + Send + Sync>(
@@ -150,9 +173,9 @@ fn padded_range((lo, hi): (f64, f64)) -> (f64, f64) {
     }
 }
 
-/// Tick label decimals that show differences across a range of `span`.
+/// Tick label decimals that tell the (about 5 to 10) ticks across a range of `span` apart.
 fn decimals(span: f64) -> usize {
-    (2.0 - span.log10().floor()).clamp(0.0, 6.0) as usize
+    (1.0 - span.log10().floor()).clamp(0.0, 6.0) as usize
 }
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
@@ -183,13 +206,13 @@ fn draw_panel(
         format!(" [{}]", s.unit)
     };
     let mut chart = ChartBuilder::on(panel)
-        .margin(14)
+        .margin(14 * PX)
         .caption(
             format!("{}{unit}", s.name),
-            ("sans-serif", 22.0 * 1.24).into_font(),
+            ("sans-serif", font(22.0)).into_font(),
         )
-        .x_label_area_size(64)
-        .y_label_area_size(78)
+        .x_label_area_size(64 * PX)
+        .y_label_area_size(78 * PX)
         .build_cartesian_2d(x_lo..x_hi, d_lo..d_hi)?;
     let x_dec = decimals(x_hi - x_lo);
     let y_dec = decimals(d_hi - d_lo);
@@ -203,8 +226,8 @@ fn draw_panel(
         .y_labels(8)
         .x_label_formatter(&x_fmt)
         .y_label_formatter(&y_fmt)
-        .label_style(("sans-serif", 15.0 * 1.24).into_font())
-        .axis_desc_style(("sans-serif", 17.0 * 1.24).into_font())
+        .label_style(("sans-serif", font(15.0)).into_font())
+        .axis_desc_style(("sans-serif", font(17.0)).into_font())
         .bold_line_style(RGBColor(0xDC, 0xDC, 0xDC))
         .light_line_style(RGBColor(0xF2, 0xF2, 0xF2))
         .draw()?;
@@ -213,14 +236,14 @@ fn draw_panel(
         chart.draw_series(std::iter::once(Text::new(
             "no values",
             mid,
-            TextStyle::from(("sans-serif", 20.0 * 1.24).into_font())
+            TextStyle::from(("sans-serif", font(20.0)).into_font())
                 .color(&RGBColor(0x70, 0x70, 0x70))
                 .pos(Pos::new(HPos::Center, VPos::Center)),
         )))?;
         return Ok(());
     }
     // Unbroken runs of finite values, each its own polyline.
-    let style = ShapeStyle::from(colour).stroke_width(3);
+    let style = ShapeStyle::from(colour).stroke_width(3 * PX);
     let mut run: Vec<(f64, f64)> = Vec::new();
     let points = s.values.iter().zip(drafts).map(|(&v, &d)| (v, d));
     for p in points.chain(std::iter::once((f64::NAN, f64::NAN))) {
@@ -231,7 +254,7 @@ fn draw_panel(
         match run.len() {
             0 => {}
             1 => {
-                chart.draw_series(std::iter::once(Circle::new(run[0], 4, style.filled())))?;
+                chart.draw_series(std::iter::once(Circle::new(run[0], 4 * PX, style.filled())))?;
             }
             _ => {
                 chart.draw_series(std::iter::once(PathElement::new(run.clone(), style)))?;
@@ -252,7 +275,7 @@ mod tests {
         assert_eq!(padded_range((50.0, 50.0)), (49.5, 50.5));
         assert_eq!(padded_range((0.0, 0.0)), (-1.0, 1.0));
         assert_eq!(decimals(15000.0), 0);
-        assert_eq!(decimals(6.5), 2);
-        assert_eq!(decimals(0.05), 4);
+        assert_eq!(decimals(6.5), 1);
+        assert_eq!(decimals(0.05), 3);
     }
 }

@@ -22,8 +22,9 @@ use crate::fitted::FittedHull;
 use crate::hull::{Hull, Units};
 use crate::spline::Vec2;
 
-use super::layout::{self, BodyPlanOptions, Plan, Side};
-use super::{ExportError, write_atomic};
+use super::ExportError;
+use super::layout::{self, BodyPlanOptions, Plan, Rect, Side, union};
+use crate::fsutil::write_atomic;
 
 /// Layer names and ACI colours.
 const LAYERS: [(&str, u8); 8] = [
@@ -140,7 +141,7 @@ pub fn write_body_plan_dxf(
     opts: &BodyPlanOptions,
 ) -> Result<(), ExportError> {
     let bytes = body_plan_dxf(hull, fitted, opts)?;
-    write_atomic(path, &bytes)
+    Ok(write_atomic(path, &bytes, false)?)
 }
 
 fn point(p: Vec2) -> Point {
@@ -178,17 +179,17 @@ fn draw_datums(d: &mut Drawing, hull: &Hull, plan: &Plan) {
     }
 }
 
-/// A TEXT entity; `right` aligns its end (not its start) at `at`.
-fn text(d: &mut Drawing, at: Vec2, height: f64, value: String, right: bool) {
+/// A TEXT entity at `at` (its baseline), starting, centred or ending there.
+fn text(d: &mut Drawing, at: Vec2, height: f64, value: String, align: HorizontalTextJustification) {
     let mut t = Text {
         location: point(at),
         text_height: height,
         value,
         ..Text::default()
     };
-    if right {
+    if align != HorizontalTextJustification::Left {
         // With a justification other than Left, CAD places the text by the second point.
-        t.horizontal_text_justification = HorizontalTextJustification::Right;
+        t.horizontal_text_justification = align;
         t.second_alignment_point = point(at);
     }
     add(d, TEXT, EntityType::Text(t));
@@ -196,40 +197,67 @@ fn text(d: &mut Drawing, at: Vec2, height: f64, value: String, right: bool) {
 
 /// Station names (with leaders), grid labels and the title lines below the drawing. Returns
 /// the extents of everything drawn.
-fn draw_texts(d: &mut Drawing, hull: &Hull, plan: &Plan) -> (Vec2, Vec2) {
+fn draw_texts(d: &mut Drawing, hull: &Hull, plan: &Plan) -> Rect {
+    use HorizontalTextJustification::{Center, Left, Right};
     let h = plan.text_height;
+    let w = plan.grid_half_width();
+    let u = hull.units;
+    let mut ext: Rect = ([-w, plan.grid_bottom()], [w, plan.grid_top()]);
+    ext = union(
+        ext,
+        ([-plan.half_width, plan.y_lo], [plan.half_width, plan.y_hi]),
+    );
     for l in &plan.labels {
         if l.leader {
             line(d, TEXT, l.target, l.at);
         }
-        text(d, l.at, h, l.text.clone(), l.side == Side::Aft);
+        let align = if l.side == Side::Aft { Right } else { Left };
+        text(d, l.at, h, l.text.clone(), align);
     }
-    let w = plan.grid_half_width();
-    let u = hull.units;
-    for z in plan.waterlines() {
-        let at = [-w - 0.5 * h, z - 0.4 * h];
-        text(d, at, 0.8 * h, layout::length_text(z, u), true);
-    }
-    let mut lo = [-w, plan.grid_bottom()];
-    let mut hi = [w, plan.grid_top()];
     if let Some(r) = plan.labels_rect() {
-        lo = [lo[0].min(r.0[0]), lo[1].min(r.0[1])];
-        hi = [hi[0].max(r.1[0]), hi[1].max(r.1[1])];
+        ext = union(ext, r);
+    }
+    // The grid labels are centred on their line: a TEXT sits on its baseline, so lower it by
+    // half its height.
+    let gh = layout::GRID_TEXT * h;
+    for z in plan.waterlines() {
+        let (value, r, at) = plan.waterline_label(z, u);
+        text(d, [at[0], at[1] - 0.5 * gh], gh, value, Right);
+        ext = union(ext, r);
+    }
+    if let Some(t) = hull.design.draft {
+        let (value, r, at) = plan.dwl_label(t, u);
+        text(d, [at[0], at[1] - 0.5 * gh], gh, value, Left);
+        ext = union(ext, r);
+    }
+    let foot = plan.grid_bottom().min(plan.y_lo) - 0.4 * h - gh;
+    for b in plan.buttocks() {
+        text(
+            d,
+            [b, foot],
+            gh,
+            layout::grid_text(b.abs(), plan.grid_step, u),
+            Center,
+        );
     }
     let mut lines = layout::title_lines(hull, plan);
     lines.push(format!(
         "Drawn 1:1 in {u}: X transverse (aft stations mirrored to -y), Y height above baseline; grid {}",
         layout::length_text(plan.grid_step, u)
     ));
-    let mut y = plan.grid_bottom() - 2.5 * h;
-    let x = -w;
+    let mut y = foot - 1.5 * h;
+    let x = ext.0[0];
     for (i, line) in lines.into_iter().enumerate() {
         let size = if i == 0 { 1.5 * h } else { h };
         y -= 1.6 * size;
-        hi[0] = hi[0].max(x + layout::text_width(&line, size));
-        text(d, [x, y], size, line, false);
+        ext = union(
+            ext,
+            (
+                [x, y - 0.3 * size],
+                [x + layout::text_width(&line, size), y],
+            ),
+        );
+        text(d, [x, y], size, line, Left);
     }
-    lo[1] = lo[1].min(y - 0.5 * h);
-    lo[0] = lo[0].min(-w - 0.5 * h - 6.0 * h);
-    (lo, hi)
+    ext
 }

@@ -86,6 +86,9 @@ pub(crate) struct Label {
     pub leader: bool,
 }
 
+/// Grid and waterline labels are this fraction of the station labels' height.
+pub(crate) const GRID_TEXT: f64 = 0.8;
+
 /// Axis-aligned rectangle (min, max) in drawing coordinates.
 pub(crate) type Rect = (Vec2, Vec2);
 
@@ -115,17 +118,17 @@ pub(crate) struct Plan<'a> {
 impl Plan<'_> {
     /// The grid half-width: the geometry rounded out to the next grid line.
     pub fn grid_half_width(&self) -> f64 {
-        (self.half_width / self.grid_step).ceil().max(1.0) * self.grid_step
+        ceil_steps(self.half_width, self.grid_step).max(1.0) * self.grid_step
     }
 
     /// The grid top: the geometry rounded up to the next grid line.
     pub fn grid_top(&self) -> f64 {
-        (self.y_hi / self.grid_step).ceil().max(1.0) * self.grid_step
+        ceil_steps(self.y_hi, self.grid_step).max(1.0) * self.grid_step
     }
 
     /// The grid bottom: the baseline, or lower if the hull goes below it.
     pub fn grid_bottom(&self) -> f64 {
-        (self.y_lo / self.grid_step).floor().min(0.0) * self.grid_step
+        (-ceil_steps(-self.y_lo, self.grid_step)).min(0.0) * self.grid_step
     }
 
     /// The heights of the grid's waterlines, bottom to top (the baseline included).
@@ -139,6 +142,26 @@ impl Plan<'_> {
         grid_values(-w, w, self.grid_step)
     }
 
+    /// The label of the waterline at height `z`, left of the grid: its text, the rectangle it
+    /// covers, and its anchor (the text ends there, vertically centred).
+    pub fn waterline_label(&self, z: f64, units: crate::hull::Units) -> (String, Rect, Vec2) {
+        let h = GRID_TEXT * self.text_height;
+        let text = grid_text(z, self.grid_step, units);
+        let x1 = -self.grid_half_width() - 0.6 * self.text_height;
+        let rect = ([x1 - text_width(&text, h), z - 0.6 * h], [x1, z + 0.6 * h]);
+        (text, rect, [x1, z])
+    }
+
+    /// The label of the design waterline at draft `t`, right of the grid: text, rectangle,
+    /// anchor (the text starts there, vertically centred).
+    pub fn dwl_label(&self, t: f64, units: crate::hull::Units) -> (String, Rect, Vec2) {
+        let h = GRID_TEXT * self.text_height;
+        let text = format!("DWL {}", length_text(t, units));
+        let x0 = self.grid_half_width() + 0.6 * self.text_height;
+        let rect = ([x0, t - 0.6 * h], [x0 + text_width(&text, h), t + 0.6 * h]);
+        (text, rect, [x0, t])
+    }
+
     /// The bounding rectangle of the labels (None without labels).
     pub fn labels_rect(&self) -> Option<Rect> {
         self.labels
@@ -146,6 +169,13 @@ impl Plan<'_> {
             .map(|l| label_rect(l, self.text_height))
             .reduce(union)
     }
+}
+
+/// How many grid steps reach `v`, rounded up, ignoring an overshoot of up to 2 % of a step:
+/// a flat bottom that the fit lets dip a few millimetres below the baseline must not add a
+/// whole grid row (the curve is still drawn, just past the last grid line).
+fn ceil_steps(v: f64, step: f64) -> f64 {
+    (v / step - 0.02).ceil()
 }
 
 /// `lo, lo + step, …` up to `hi`, computed from integer multiples so there is no drift.
@@ -208,7 +238,8 @@ fn overlaps(a: &Rect, b: &Rect) -> bool {
 /// Places each station's name just above the upper end of its curve, outboard. Where that
 /// spot is taken (sections of a parallel middle body end at the same deck edge), the label
 /// moves up by whole rows until it is free and gets a leader line to its curve.
-fn place_labels(curves: &[DrawnCurve], h: f64) -> Vec<Label> {
+/// `taken` are areas already used (the grid labels).
+fn place_labels(curves: &[DrawnCurve], h: f64, taken: &[Rect]) -> Vec<Label> {
     let gap = 0.3 * h;
     let row = 1.4 * h;
     let mut placed: Vec<(Label, Rect)> = Vec::with_capacity(curves.len());
@@ -228,7 +259,9 @@ fn place_labels(curves: &[DrawnCurve], h: f64) -> Vec<Label> {
             };
             let r = label_rect(&label, h);
             // Also keep clear of the other side's labels across the centreline.
-            if k > curves.len() || !placed.iter().any(|(_, q)| overlaps(&r, q)) {
+            let free = !placed.iter().any(|(_, q)| overlaps(&r, q))
+                && !taken.iter().any(|q| overlaps(&r, q));
+            if free || k > curves.len() + taken.len() {
                 break (label, r);
             }
             k += 1;
@@ -317,7 +350,10 @@ pub(crate) fn plan<'a>(
         include(lo);
         include(hi);
         if opts.points {
-            hull.stations[c.station].points.iter().for_each(|&p| include(p));
+            hull.stations[c.station]
+                .points
+                .iter()
+                .for_each(|&p| include(p));
         }
         if opts.control {
             for piece in c.section.pieces() {
@@ -340,9 +376,8 @@ pub(crate) fn plan<'a>(
     let grid_step = opts
         .grid_step
         .unwrap_or_else(|| nice_step_up((y_hi - y_lo).max(extent / 4.0) * metre / 10.0) / metre);
-    let text_height = 0.012 * extent.max(y_hi - y_lo);
-    let labels = place_labels(&curves, text_height);
-    Ok(Plan {
+    let text_height = 0.012 * extent;
+    let mut plan = Plan {
         curves,
         skipped,
         midship,
@@ -351,8 +386,34 @@ pub(crate) fn plan<'a>(
         y_hi,
         grid_step,
         text_height,
-        labels,
-    })
+        labels: Vec::new(),
+    };
+    let mut taken: Vec<Rect> = plan
+        .waterlines()
+        .into_iter()
+        .map(|z| plan.waterline_label(z, hull.units).1)
+        .collect();
+    if let Some(t) = hull.design.draft {
+        taken.push(plan.dwl_label(t, hull.units).1);
+    }
+    plan.labels = place_labels(&plan.curves, text_height, &taken);
+    Ok(plan)
+}
+
+/// Decimals that show every multiple of `step` exactly (0.5 → 1, 0.25 → 2, 2 → 0).
+pub(crate) fn step_decimals(step: f64) -> usize {
+    (0..6)
+        .find(|&d| {
+            let k = step * 10f64.powi(d);
+            (k - k.round()).abs() < 1e-6 * k.max(1.0)
+        })
+        .unwrap_or(6) as usize
+}
+
+/// A grid line's label: the value with as many decimals as the grid step needs ("0.5 m").
+pub(crate) fn grid_text(v: f64, step: f64, units: crate::hull::Units) -> String {
+    let decimals = step_decimals(step);
+    format!("{v:.decimals$} {units}")
 }
 
 /// "100.000 m": a length in hull units with a precision that suits the unit.
@@ -375,14 +436,19 @@ pub(crate) fn title_lines(hull: &Hull, plan: &Plan) -> Vec<String> {
     };
     let mut lines = vec![format!("{name}: body plan")];
     let d = &hull.design;
-    let dims: Vec<String> = [("Lpp", d.lpp), ("B", d.beam), ("T", d.draft), ("D", d.depth)]
-        .into_iter()
-        .filter_map(|(k, v)| v.map(|v| format!("{k} {}", length_text(v, u))))
-        .collect();
+    let dims: Vec<String> = [
+        ("Lpp", d.lpp),
+        ("B", d.beam),
+        ("T", d.draft),
+        ("D", d.depth),
+    ]
+    .into_iter()
+    .filter_map(|(k, v)| v.map(|v| format!("{k} {}", length_text(v, u))))
+    .collect();
     lines.push(if dims.is_empty() {
         String::from("Principal dimensions not given")
     } else {
-        dims.join("    ")
+        dims.join(", ")
     });
     let drawn = plan
         .curves
@@ -390,10 +456,20 @@ pub(crate) fn title_lines(hull: &Hull, plan: &Plan) -> Vec<String> {
         .map(|c| c.station)
         .collect::<std::collections::BTreeSet<_>>()
         .len();
-    lines.push(format!(
+    let both: Vec<&str> = plan
+        .curves
+        .windows(2)
+        .filter(|w| w[0].station == w[1].station)
+        .map(|w| w[0].name.as_str())
+        .collect();
+    let mut split = format!(
         "{drawn} stations: aft of midship (x < {}) left of the centreline, forward right",
         length_text(plan.midship, u)
-    ));
+    );
+    if !both.is_empty() {
+        split.push_str(&format!("; {} at midship on both sides", both.join(", ")));
+    }
+    lines.push(split);
     if !plan.skipped.is_empty() {
         let list: Vec<String> = plan
             .skipped
@@ -419,6 +495,11 @@ mod tests {
         assert_eq!(nice_step_up(2.6), 5.0);
         assert_eq!(nice_step_up(1000.0), 1000.0);
         assert_eq!(nice_step_up(0.011), 0.02);
+        assert_eq!(step_decimals(0.5), 1);
+        assert_eq!(step_decimals(0.25), 2);
+        assert_eq!(step_decimals(2.0), 0);
+        assert_eq!(step_decimals(1000.0), 0);
+        assert_eq!(step_decimals(0.1), 1);
     }
 
     #[test]

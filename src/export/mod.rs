@@ -8,18 +8,14 @@
 //!   entity, lines and texts on named layers.
 //! - [`curves_of_form_svg`]: any set of hydrostatic quantities against draft, one panel each.
 //!
-//! Every `write_*` function saves atomically (a temporary file in the target's directory, then
-//! a rename), so an existing drawing is never left half-written.
+//! Every `write_*` function saves through [`crate::fsutil::write_atomic`] (a temporary file in
+//! the target's folder, fsync, rename), so an existing drawing is never left half-written.
 
-mod atomic;
 mod curves;
 mod dxf;
 mod layout;
 mod svg;
 
-use std::path::PathBuf;
-
-pub use atomic::write_atomic;
 pub use curves::{CurveSeries, curves_of_form_svg, write_curves_of_form_svg};
 pub use dxf::{body_plan_dxf, write_body_plan_dxf};
 pub use layout::{BodyPlanOptions, Side};
@@ -32,7 +28,9 @@ pub enum ExportError {
     #[error("nothing to draw: no station has a fitted section{0}")]
     NothingToDraw(String),
     /// The fitted hull does not belong to this hull (different station counts).
-    #[error("the fits ({fitted} stations) do not match the hull ({stations} stations); refit first")]
+    #[error(
+        "the fits ({fitted} stations) do not match the hull ({stations} stations); refit first"
+    )]
     Mismatch {
         /// Stations in the hull.
         stations: usize,
@@ -52,18 +50,13 @@ pub enum ExportError {
     #[error("DXF output failed: {0}")]
     Dxf(String),
     /// A file could not be written.
-    #[error("{path}: {source}")]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// The operating system's reason.
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    Write(#[from] crate::fsutil::WriteError),
 }
 
 impl ExportError {
     /// True for errors of writing files (exit code 74), false for bad data or options.
     pub fn is_io(&self) -> bool {
-        matches!(self, ExportError::Io { .. })
+        matches!(self, ExportError::Write(_))
     }
 }

@@ -16,10 +16,11 @@ use crate::fitted::FittedHull;
 use crate::hull::Hull;
 use crate::spline::Vec2;
 
+use super::ExportError;
 use super::layout::{
     self, AUTO_WIDTH_PX, BodyPlanOptions, Plan, Rect, Side, nice_scale_up, text_width, union,
 };
-use super::{ExportError, write_atomic};
+use crate::fsutil::write_atomic;
 
 const SECTION: RGBColor = RGBColor(0x00, 0x00, 0x00);
 const DATUM: RGBColor = RGBColor(0x40, 0x40, 0x40);
@@ -57,8 +58,7 @@ pub fn body_plan_svg(
     let page = Page::new(hull, &plan, px_per_metre * metre)?;
     let mut out = String::new();
     {
-        let root =
-            SVGBackend::with_string(&mut out, (page.width, page.height)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut out, (page.width, page.height)).into_drawing_area();
         draw(&root, hull, &plan, &page, opts, px_per_metre).map_err(draw_error)?;
         root.present().map_err(draw_error)?;
     }
@@ -73,7 +73,7 @@ pub fn write_body_plan_svg(
     opts: &BodyPlanOptions,
 ) -> Result<(), ExportError> {
     let svg = body_plan_svg(hull, fitted, opts)?;
-    write_atomic(path, svg.as_bytes())
+    Ok(write_atomic(path, svg.as_bytes(), false)?)
 }
 
 fn draw_error<E: std::error::Error + Send + Sync>(
@@ -112,10 +112,7 @@ impl Page {
         let draw_h = (extent.1[1] - extent.0[1]) * scale;
         let title = layout::title_lines(hull, plan);
         let title_h = (title.len() as f64 + 1.5) * 1.7 * em;
-        let longest = title
-            .iter()
-            .map(|l| text_width(l, em))
-            .fold(0.0, f64::max);
+        let longest = title.iter().map(|l| text_width(l, em)).fold(0.0, f64::max);
         let width = (draw_w.max(longest + 30.0 * em) + 2.0 * margin).ceil();
         let height = (margin + draw_h + margin + title_h + margin).ceil();
         if !(width <= MAX_SIDE_PX && height <= MAX_SIDE_PX) {
@@ -172,32 +169,32 @@ fn drawing_rect(hull: &Hull, plan: &Plan) -> Rect {
     let h = plan.text_height;
     let w = plan.grid_half_width();
     let mut r: Rect = ([-w, plan.grid_bottom()], [w, plan.grid_top()]);
+    r = union(
+        r,
+        ([-plan.half_width, plan.y_lo], [plan.half_width, plan.y_hi]),
+    );
     if let Some(l) = plan.labels_rect() {
         r = union(r, l);
     }
     // Waterline labels left of the grid, buttock labels below it, the DWL label right of it.
-    let wl_w = plan
-        .waterlines()
-        .iter()
-        .map(|&z| text_width(&grid_text(z, hull), 0.8 * h))
-        .fold(0.0, f64::max);
-    r = union(r, ([-w - 0.5 * h - wl_w, r.0[1]], r.1));
-    r = union(r, ([r.0[0], plan.grid_bottom() - 1.6 * h], r.1));
+    for z in plan.waterlines() {
+        r = union(r, plan.waterline_label(z, hull.units).1);
+    }
+    r = union(r, ([r.0[0], grid_foot(plan) - 1.6 * h], r.1));
     if let Some(t) = hull.design.draft {
-        let dwl = text_width(&dwl_text(t, hull), 0.8 * h);
-        r = union(r, (r.0, [w + 0.5 * h + dwl, r.1[1]]));
+        r = union(r, plan.dwl_label(t, hull.units).1);
     }
     // Headings above everything else.
     union(r, (r.0, [r.1[0], r.1[1] + 2.0 * h]))
 }
 
-fn grid_text(v: f64, hull: &Hull) -> String {
-    let decimals = if (v - v.round()).abs() < 1e-9 { 0 } else { 2 };
-    format!("{:.decimals$} {}", v, hull.units)
+/// Where the buttock labels hang from: below the grid and below any geometry.
+fn grid_foot(plan: &Plan) -> f64 {
+    plan.grid_bottom().min(plan.y_lo)
 }
 
-fn dwl_text(t: f64, hull: &Hull) -> String {
-    format!("DWL {}", layout::length_text(t, hull.units))
+fn grid_text(v: f64, plan: &Plan, hull: &Hull) -> String {
+    layout::grid_text(v, plan.grid_step, hull.units)
 }
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
@@ -217,7 +214,7 @@ fn draw(
     let w = plan.grid_half_width();
     let (bottom, top) = (plan.grid_bottom(), plan.grid_top());
     let grid = ShapeStyle::from(&GRID).stroke_width(sw);
-    let grid_font = 0.8 * em;
+    let grid_font = layout::GRID_TEXT * em;
 
     // Grid: waterlines (labelled left) and buttocks (labelled below).
     for z in plan.waterlines() {
@@ -227,10 +224,10 @@ fn draw(
                 grid,
             ))?;
         }
-        let (x, y) = page.px([-w - 0.5 * plan.text_height, z]);
+        let (text, _, at) = plan.waterline_label(z, hull.units);
         root.draw(&Text::new(
-            grid_text(z, hull),
-            (x, y),
+            text,
+            page.px(at),
             page.font(grid_font, &GRID_TEXT, Pos::new(HPos::Right, VPos::Center)),
         ))?;
     }
@@ -241,9 +238,9 @@ fn draw(
                 grid,
             ))?;
         }
-        let (x, y) = page.px([b, bottom - 0.4 * plan.text_height]);
+        let (x, y) = page.px([b, grid_foot(plan) - 0.4 * plan.text_height]);
         root.draw(&Text::new(
-            grid_text(b.abs(), hull),
+            grid_text(b.abs(), plan, hull),
             (x, y),
             page.font(grid_font, &GRID_TEXT, Pos::new(HPos::Center, VPos::Top)),
         ))?;
@@ -278,10 +275,10 @@ fn draw(
             vec![page.px([-w, t]), page.px([w, t])],
             style,
         ))?;
-        let (x, y) = page.px([w + 0.5 * plan.text_height, t]);
+        let (text, _, at) = plan.dwl_label(t, hull.units);
         root.draw(&Text::new(
-            dwl_text(t, hull),
-            (x, y),
+            text,
+            page.px(at),
             page.font(grid_font, &WATERLINE, Pos::new(HPos::Left, VPos::Center)),
         ))?;
     }
@@ -290,7 +287,9 @@ fn draw(
     let section = ShapeStyle::from(&SECTION).stroke_width(2 * sw);
     let mut samples = Vec::new();
     for c in &plan.curves {
-        let n = (c.arc_length * page.scale / 2.0).ceil().clamp(32.0, 20_000.0) as usize;
+        let n = (c.arc_length * page.scale / 2.0)
+            .ceil()
+            .clamp(32.0, 20_000.0) as usize;
         c.section.resample_into(n, &mut samples);
         let mut px: Vec<(i32, i32)> = Vec::with_capacity(samples.len());
         for &p in &samples {
@@ -306,7 +305,8 @@ fn draw(
         let half = (0.25 * em).round().max(2.0) as i32;
         for c in &plan.curves {
             for piece in c.section.pieces() {
-                let px: Vec<(i32, i32)> = piece.control().iter().map(|&p| page.px(c.map(p))).collect();
+                let px: Vec<(i32, i32)> =
+                    piece.control().iter().map(|&p| page.px(c.map(p))).collect();
                 root.draw(&PathElement::new(px.clone(), style))?;
                 for (x, y) in px {
                     root.draw(&Rectangle::new(
