@@ -1,6 +1,7 @@
-//! The drawings shown in `docs/drawings.md`, made from the Wigley hull: its body plan and its
-//! curves of form from the closed-form Wigley hydrostatics (checked here against the fitted
-//! sections' exact integrals, so the sheet shows true numbers).
+//! The drawings shown in `docs/drawings.md`: the body plan of the sample merchant ship
+//! (`hulls/merchant.toml`) and the curves of form of the Wigley hull from its closed-form
+//! hydrostatics (checked here against the fitted sections' exact integrals, so the sheet shows
+//! true numbers).
 //!
 //! Set `HULLFIT_DOCS_DIR` to a folder to also write `body-plan.svg` and `curves-of-form.svg`
 //! there (rendered to the PNGs in `docs/` with `rsvg-convert -w 1600`).
@@ -164,7 +165,8 @@ fn wigley_series(drafts: &[f64]) -> Vec<CurveSeries> {
 
 #[test]
 fn docs_drawings() {
-    let hull = support::wigley(21, 11, Units::Metre);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("hulls/merchant.toml");
+    let hull = hullfit::hull::load_hull(&path).unwrap();
     let fitted = FittedHull::new(&hull);
     let plan = body_plan_svg(&hull, &fitted, &BodyPlanOptions::default()).unwrap();
     let drafts = drafts();
@@ -175,7 +177,8 @@ fn docs_drawings() {
         &wigley_series(&drafts),
     )
     .unwrap();
-    assert!(plan.starts_with("<svg") && sheet.starts_with("<svg"));
+    // Every station of the sample ship is drawn (midship twice).
+    assert_eq!(plan.matches("stroke=\"#000000\"").count(), 22);
     if let Some(dir) = std::env::var_os("HULLFIT_DOCS_DIR") {
         let dir = std::path::PathBuf::from(dir);
         std::fs::write(dir.join("body-plan.svg"), plan).unwrap();

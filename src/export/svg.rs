@@ -121,9 +121,11 @@ impl Page {
                 scale / hull.units.metres()
             )));
         }
-        // The drawing is centred horizontally on the page.
-        let x0 = 0.5 * width - 0.5 * (extent.0[0] + extent.1[0]) * scale;
-        let y0 = margin + extent.1[1] * scale;
+        // The drawing is centred horizontally on the page. The origin is a whole pixel, so
+        // the centreline and baseline are exact and nothing else is off by more than the
+        // rounding of its own coordinates.
+        let x0 = (0.5 * width - 0.5 * (extent.0[0] + extent.1[0]) * scale).round();
+        let y0 = (margin + extent.1[1] * scale).round();
         Ok(Page {
             scale,
             x0,
