@@ -410,3 +410,46 @@ fn twenty_one_stations_draw_quickly() {
         "{each:?} per body plan (budget {budget} ms)"
     );
 }
+
+#[test]
+fn odd_names_and_extreme_sizes_neither_panic_nor_break_the_files() {
+    let (mut hull, _) = wigley();
+    hull.name = String::from("A <b> & \"c\"\nline two\u{7}");
+    hull.stations[3].name = Some(String::from("<&>"));
+    let fitted = FittedHull::new(&hull);
+    let svg = parse(&body_plan_svg(&hull, &fitted, &BodyPlanOptions::default()).unwrap());
+    assert!(svg.texts.iter().any(|t| t == "<&>"), "{:?}", svg.texts);
+    let dxf = hullfit::export::body_plan_dxf(&hull, &fitted, &BodyPlanOptions::default()).unwrap();
+    let d = dxf::Drawing::load(&mut std::io::Cursor::new(dxf)).expect("reads back");
+    let names: Vec<String> = d
+        .entities()
+        .filter_map(|e| match &e.specific {
+            dxf::entities::EntityType::Text(t) => Some(t.value.clone()),
+            _ => None,
+        })
+        .collect();
+    assert!(names.iter().any(|t| t == "<&>"), "{names:?}");
+
+    // The same hull scaled by 1e-150 and 1e150: drawn, or refused with a reason.
+    for k in [1e-150, 1e150] {
+        let mut h = hull.clone();
+        for st in &mut h.stations {
+            st.x *= k;
+            for p in &mut st.points {
+                p[0] *= k;
+                p[1] *= k;
+            }
+        }
+        h.design.lpp = h.design.lpp.map(|v| v * k);
+        h.design.draft = h.design.draft.map(|v| v * k);
+        let f = FittedHull::new(&h);
+        if f.sections().next().is_some() {
+            let svg = body_plan_svg(&h, &f, &BodyPlanOptions::default());
+            assert!(
+                svg.is_ok() || matches!(svg, Err(ExportError::Option(_))),
+                "{k}: {svg:?}"
+            );
+            hullfit::export::body_plan_dxf(&h, &f, &BodyPlanOptions::default()).unwrap();
+        }
+    }
+}

@@ -84,15 +84,21 @@ pub fn curves_of_form_svg(
             )));
         }
     }
+    for s in series {
+        let (lo, hi) = finite_range(&s.values);
+        let (a, b) = padded_range((lo, hi));
+        if lo.is_finite() && !(b - a).is_finite() {
+            return Err(ExportError::Data(format!(
+                "series \"{}\" spans {lo:e} to {hi:e}, too wide a range to plot",
+                s.name
+            )));
+        }
+    }
     let cols = series.len().min(COLUMNS);
     let rows = series.len().div_ceil(cols);
     let width = cols as u32 * PANEL_W;
     let height = TITLE_H + rows as u32 * PANEL_H;
-    let (d_lo, d_hi) = drafts
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &d| {
-            (lo.min(d), hi.max(d))
-        });
+    let (d_lo, d_hi) = finite_range(drafts);
     // The draft axis starts at the baseline, as on a hydrostatics sheet (lower if a draft is
     // negative), with room above the deepest draft.
     let (_, top) = padded_range((d_lo.min(0.0), d_hi));
@@ -101,6 +107,11 @@ pub fn curves_of_form_svg(
     } else {
         padded_range((d_lo, d_hi))
     };
+    if !(draft_range.1 - draft_range.0).is_finite() {
+        return Err(ExportError::Data(format!(
+            "the drafts span {d_lo:e} to {d_hi:e}, too wide a range to plot"
+        )));
+    }
 
     let mut out = String::new();
     {
@@ -162,6 +173,16 @@ fn draw_error<E: std::error::Error + Send + Sync>(
     ExportError::Draw(e.to_string())
 }
 
+/// The smallest and largest finite values ((inf, −inf) when there are none).
+fn finite_range(values: &[f64]) -> (f64, f64) {
+    values
+        .iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        })
+}
+
 /// (lo, hi) widened by 4 % of the span, or around the value when the span is zero.
 fn padded_range((lo, hi): (f64, f64)) -> (f64, f64) {
     let span = hi - lo;
@@ -188,17 +209,12 @@ fn draw_panel(
     (d_lo, d_hi): (f64, f64),
     colour: &RGBColor,
 ) -> Result<(), plotters::drawing::DrawingAreaErrorKind<std::io::Error>> {
-    let finite: Vec<f64> = s.values.iter().copied().filter(|v| v.is_finite()).collect();
-    let (x_lo, x_hi) = if finite.is_empty() {
-        (0.0, 1.0)
+    let (lo, hi) = finite_range(&s.values);
+    let any = lo.is_finite();
+    let (x_lo, x_hi) = if any {
+        padded_range((lo, hi))
     } else {
-        padded_range(
-            finite
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-                    (lo.min(v), hi.max(v))
-                }),
-        )
+        (0.0, 1.0)
     };
     let unit = if s.unit.is_empty() {
         String::new()
@@ -231,7 +247,7 @@ fn draw_panel(
         .bold_line_style(RGBColor(0xDC, 0xDC, 0xDC))
         .light_line_style(RGBColor(0xF2, 0xF2, 0xF2))
         .draw()?;
-    if finite.is_empty() {
+    if !any {
         let mid = (0.5 * (x_lo + x_hi), 0.5 * (d_lo + d_hi));
         chart.draw_series(std::iter::once(Text::new(
             "no values",

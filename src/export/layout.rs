@@ -302,7 +302,7 @@ pub(crate) fn plan<'a>(
     let mut curves = Vec::new();
     let mut skipped = Vec::new();
     for (i, st) in fitted.stations.iter().enumerate() {
-        let name = hull.station_name(i);
+        let name = printable(&hull.station_name(i));
         let fit = match &st.result {
             Ok(f) => f,
             Err(e) => {
@@ -400,6 +400,14 @@ pub(crate) fn plan<'a>(
     Ok(plan)
 }
 
+/// `s` with control characters (newlines, tabs, …) as spaces: XML does not allow most of them
+/// and a one-line label cannot show them.
+pub(crate) fn printable(s: &str) -> String {
+    s.chars()
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect()
+}
+
 /// Decimals that show every multiple of `step` exactly (0.5 → 1, 0.25 → 2, 2 → 0).
 pub(crate) fn step_decimals(step: f64) -> usize {
     (0..6)
@@ -429,10 +437,11 @@ pub(crate) fn length_text(v: f64, units: crate::hull::Units) -> String {
 /// stations.
 pub(crate) fn title_lines(hull: &Hull, plan: &Plan) -> Vec<String> {
     let u = hull.units;
-    let name = if hull.name.trim().is_empty() {
+    let name = printable(hull.name.trim());
+    let name = if name.is_empty() {
         "Unnamed hull"
     } else {
-        hull.name.trim()
+        name.as_str()
     };
     let mut lines = vec![format!("{name}: body plan")];
     let d = &hull.design;
