@@ -5,6 +5,8 @@ Python 3 standard library only. Run from anywhere:
 
     python3 scripts/gen_hulls.py            # writes hulls/*.toml
     python3 scripts/gen_hulls.py --check    # also prints rough hydrostatics of each hull
+    python3 scripts/gen_hulls.py --wigley STATIONS WATERLINES OUT.toml
+                                            # a Wigley hull of any size (benchmarks)
 
 The analytic hulls (wigley, barge) are written with full precision (repr); the designed ones
 (workboat, merchant) are rounded to millimetres.
@@ -67,15 +69,15 @@ def comment(text):
 # --- Wigley -----------------------------------------------------------------------------
 
 
-def wigley():
+def wigley(n_stations=21, n_waterlines=11, path=None):
     L, B, T = 100.0, 10.0, 6.25
     stations = []
-    for i in range(21):
-        x = 5.0 * i
+    for i in range(n_stations):
+        x = L * i / (n_stations - 1)
         xi = x - L / 2
         points = []
-        for k in range(11):
-            z = 0.625 * k
+        for k in range(n_waterlines):
+            z = T * k / (n_waterlines - 1)
             d = T - z  # depth below the waterline
             y = (B / 2) * (1 - (2 * xi / L) ** 2) * (1 - (d / T) ** 2)
             points.append((y, z))
@@ -97,8 +99,15 @@ KB = 5T/8 = 3.90625 m, BMt = 9B^2/(105 T) = 1.371429 m, BMl = 3L^2/(40 T) = 120 
 LCB = LCF = 50 m.
 """
     )
+    if path is not None:
+        header = comment(
+            f"""
+Wigley hull, {n_stations} stations x {n_waterlines} waterlines, written by
+scripts/gen_hulls.py --wigley for benchmarks (the same form as hulls/wigley.toml).
+"""
+        )
     write_hull(
-        os.path.join(OUT, "wigley.toml"),
+        path or os.path.join(OUT, "wigley.toml"),
         header,
         "Wigley hull",
         {"lpp": L, "beam": B, "draft": T, "depth": T, "density": 1.025},
@@ -367,6 +376,11 @@ def check(name, stations, L, B, T):
 
 
 def main():
+    if "--wigley" in sys.argv:
+        i = sys.argv.index("--wigley")
+        stations, waterlines, out = sys.argv[i + 1 : i + 4]
+        wigley(int(stations), int(waterlines), out)
+        return
     os.makedirs(OUT, exist_ok=True)
     w = wigley()
     b = barge()

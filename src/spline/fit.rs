@@ -782,6 +782,9 @@ fn finish(fit: &mut PieceFit, q: &[Vec2]) {
 /// needless extra control point.
 const SEARCH_MIN_IMPROVEMENT: f64 = 0.05;
 
+/// The most control points of the curve whose area the automatic count must keep.
+const AREA_REFERENCE_MAX_COUNT: usize = 32;
+
 /// Fits one run of distinct points according to the settings: fixed count or automatic.
 fn fit_run(
     q: &[Vec2],
@@ -838,15 +841,24 @@ fn fit_run(
         ControlPoints::Auto => {
             let target = settings.tolerance * diag;
             // Hydrostatics need the area more than any single point: a candidate must also
-            // keep the area of the interpolating curve to `tolerance` (relative).
+            // keep the area of the interpolating curve to `tolerance` (relative). With many
+            // points a fine least-squares curve stands in for the interpolant, whose dense
+            // system would cost more than the whole search.
             let interpolating = FitSettings {
                 smoothing: 0.0,
                 ..*settings
             };
-            let interpolant = start_fit(q, degree, points, &interpolating, None)
+            let reference_count = points.min(AREA_REFERENCE_MAX_COUNT);
+            let reference_error = if reference_count == points {
+                1e-9 * diag
+            } else {
+                0.1 * target
+            };
+            let reference = start_fit(q, degree, reference_count, &interpolating, None)
                 .ok()
-                .filter(|f| f.max_error() <= 1e-9 * diag);
-            let area_ref = interpolant.as_ref().map(|f| f.curve.area());
+                .filter(|f| f.max_error() <= reference_error);
+            let area_ref = reference.as_ref().map(|f| f.curve.area());
+            let interpolant = reference.filter(|_| reference_count == points);
             let area_allowance =
                 area_ref.map(|a| settings.tolerance * (a.abs() + 1e-3 * diag * diag));
             let passes = |f: &PieceFit| {
