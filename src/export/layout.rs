@@ -31,7 +31,7 @@ pub const AUTO_WIDTH_PX: f64 = 4000.0;
 
 /// Which half of the body plan a section is drawn in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Side {
+pub(crate) enum Side {
     /// Stations aft of midship: left of the centreline, mirrored (y → −y).
     Aft,
     /// Stations forward of midship: right of the centreline.
@@ -40,7 +40,7 @@ pub enum Side {
 
 impl Side {
     /// The factor applied to y: −1 on the aft side, +1 forward.
-    pub fn sign(self) -> f64 {
+    pub(crate) fn sign(self) -> f64 {
         match self {
             Side::Aft => -1.0,
             Side::Forward => 1.0,

@@ -18,7 +18,7 @@ mod svg;
 
 pub use curves::{CurveSeries, curves_of_form_svg, write_curves_of_form_svg};
 pub use dxf::{body_plan_dxf, write_body_plan_dxf};
-pub use layout::{BodyPlanOptions, Side};
+pub use layout::{AUTO_WIDTH_PX, BodyPlanOptions};
 pub use svg::{body_plan_svg, write_body_plan_svg};
 
 /// Why a drawing could not be made or saved.
