@@ -214,10 +214,10 @@ pub(crate) fn union(a: Rect, b: Rect) -> Rect {
     )
 }
 
-/// Estimated width of a sans-serif text of height `h` (average glyph 0.6 em): used to keep
-/// labels apart and inside the canvas; generous, so real fonts fit.
+/// Estimated width of a text of height `h`, used to keep labels apart and inside the canvas:
+/// 0.7 h per character, generous for sans-serif fonts so that the wider CAD fonts fit too.
 pub(crate) fn text_width(text: &str, h: f64) -> f64 {
-    0.6 * h * text.chars().count() as f64
+    0.7 * h * text.chars().count() as f64
 }
 
 /// The rectangle a label covers.
