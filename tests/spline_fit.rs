@@ -474,3 +474,23 @@ fn sections_join_pieces_continuously() {
     let want = 0.5 * 2.0 * 1.0 + 0.5 * (2.0 + 2.5) * 3.0;
     assert!((s.area() - want).abs() < 1e-14);
 }
+
+#[test]
+fn a_waterline_at_the_top_end_closes_the_waterplane() {
+    // The top point lies a hair below the waterline by round-off, as Wigley stations do.
+    let case = shapes::wigley(5.0, 6.25, 11);
+    let f = fit_section(&case.points, &[], &interp(&case)).unwrap();
+    for level in [6.25, 6.25 * (1.0 + 1e-15), 6.25 * (1.0 - 1e-15)] {
+        let sub = f.section.submerged(level);
+        assert!(
+            (sub.half_breadth - 5.0).abs() < 1e-9,
+            "T = {level:e}: waterline half-breadth {}",
+            sub.half_breadth
+        );
+        assert!(
+            (sub.area - f.area).abs() < 1e-9,
+            "T = {level:e}: {}",
+            sub.area
+        );
+    }
+}

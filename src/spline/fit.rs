@@ -326,8 +326,8 @@ const MAX_ARC_PER_CHORD: f64 = 1.2;
 
 /// True when the curve stays near the points' polyline between every pair of consecutive
 /// points (at their parameters u), as a fair curve through them does: half-way between them
-/// it is within [`MAX_BULGE`] of the chord, and its length there is within
-/// [`MAX_ARC_PER_CHORD`] of the chord's.
+/// it is within [`MAX_BULGE`] of the chord, its length there is within [`MAX_ARC_PER_CHORD`]
+/// of the chord's, and it moves forward along the chord all the way (no hooks).
 fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
     for (w, uw) in q.windows(2).zip(u.windows(2)) {
         let (a, b) = (w[0], w[1]);
@@ -343,13 +343,17 @@ fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
         if off[0] * off[0] + off[1] * off[1] > MAX_BULGE * MAX_BULGE * len2 {
             return false;
         }
-        // A rough length is enough to tell a loop from a fair arc.
+        // A rough length is enough to tell a loop from a fair arc. On the way, the curve
+        // must keep moving forward along the chord: a tangent turned against it is a hook.
         let (lo, hi) = (uw[0].min(uw[1]), uw[0].max(uw[1]));
+        let sign = if uw[1] >= uw[0] { 1.0 } else { -1.0 };
+        let mut forward = true;
         let arc = super::gauss::integrate(4, lo, hi, |t| {
             let [_, d1, _] = curve.derivs(t);
+            forward &= sign * (d1[0] * d[0] + d1[1] * d[1]) > 0.0;
             (d1[0] * d1[0] + d1[1] * d1[1]).sqrt()
         });
-        if arc * arc > MAX_ARC_PER_CHORD * MAX_ARC_PER_CHORD * len2 {
+        if !forward || arc * arc > MAX_ARC_PER_CHORD * MAX_ARC_PER_CHORD * len2 {
             return false;
         }
     }
@@ -367,7 +371,7 @@ fn first_fit(
     knots: &[f64],
     degree: usize,
     count: usize,
-) -> Result<(BSpline, Vec<f64>, f64), FitError> {
+) -> Result<(BSpline, Vec<f64>, f64, bool), FitError> {
     let chosen = initial_params(q, settings.parameterization);
     let uniform = initial_params(q, Parameterization::Uniform);
     let weights: &[f64] = if settings.parameterization == Parameterization::Uniform {
@@ -387,8 +391,9 @@ fn first_fit(
         }
         match solve_curve(q, &u, degree, knots, count, settings.smoothing) {
             Ok(curve) => {
-                if w >= 1.0 || stays_near(&curve, q, &u) {
-                    return Ok((curve, u, w));
+                let sound = stays_near(&curve, q, &u);
+                if sound || w >= 1.0 {
+                    return Ok((curve, u, w, sound));
                 }
             }
             Err(e) => last_err = e,
@@ -604,6 +609,7 @@ pub fn project(curve: &BSpline, q: Vec2, guess: Option<f64>) -> (f64, f64) {
 }
 
 /// One piece fitted with a fixed degree and control-point count.
+#[derive(Clone)]
 struct PieceFit {
     curve: BSpline,
     /// The parameters `curve` was fitted at.
@@ -615,6 +621,8 @@ struct PieceFit {
     iterations: usize,
     /// How far the starting parameters were moved towards uniform spacing (0 = not at all).
     blend: f64,
+    /// Whether the curve passes [`stays_near`]: no loops, hooks or bulges between points.
+    sound: bool,
 }
 
 impl PieceFit {
@@ -679,11 +687,12 @@ fn start_fit(
                     sq_errors,
                     iterations: 0,
                     blend: 0.0,
+                    sound: true,
                 });
             }
         }
     }
-    let (curve, u0, blend) = first_fit(q, settings, &knots, degree, count)?;
+    let (curve, u0, blend, sound) = first_fit(q, settings, &knots, degree, count)?;
     let (params, sq_errors) = project_all(&curve, q, &u0, Some(REPARAM_NEWTON_STEPS));
     Ok(PieceFit {
         curve,
@@ -692,6 +701,7 @@ fn start_fit(
         sq_errors,
         iterations: 0,
         blend,
+        sound,
     })
 }
 
@@ -757,6 +767,7 @@ fn refine(
             fit.fitted_at = next;
             fit.params = params;
             fit.sq_errors = sq_errors;
+            fit.sound = true;
         } else if omega > 1.0 {
             omega = 1.0;
             continue;
@@ -862,13 +873,16 @@ fn fit_run(
             let area_allowance =
                 area_ref.map(|a| settings.tolerance * (a.abs() + 1e-3 * diag * diag));
             let passes = |f: &PieceFit| {
-                f.max_error() <= target
+                f.sound
+                    && f.max_error() <= target
                     && match (area_ref, area_allowance) {
                         (Some(a), Some(tol)) => (f.curve.area() - a).abs() <= tol,
                         _ => true,
                     }
             };
             let mut warm: Option<Vec<f64>> = None;
+            // The sound candidate closest to the points, for when none meets the tolerance.
+            let mut closest: Option<PieceFit> = None;
             let mut candidate = |count: usize| -> Result<PieceFit, FitError> {
                 let mut fit = start_fit(q, degree, count, settings, warm.as_deref())?;
                 refine(
@@ -881,6 +895,13 @@ fn fit_run(
                     Some(&passes),
                 )?;
                 warm = Some(fit.params.clone());
+                if fit.sound
+                    && closest
+                        .as_ref()
+                        .is_none_or(|c| fit.max_error() < c.max_error())
+                {
+                    closest = Some(fit.clone());
+                }
                 Ok(fit)
             };
             // Galloping search (counts lo+1, lo+2, lo+4, ...), then bisection: most sections
@@ -929,16 +950,28 @@ fn fit_run(
                 }
                 if count >= points {
                     // Even one control point per point misses the tolerance with the
-                    // smoothing: "up to interpolation" ends at the interpolating curve.
+                    // smoothing: "up to interpolation" ends at the interpolating curve,
+                    // unless that one hooks or loops between the points (unevenly spaced
+                    // points with uniform knots): then the closest fair curve is better.
                     return Ok(match interpolant {
-                        Some(mut exact) => {
+                        Some(mut exact) if exact.sound => {
                             notes.push(format!(
                                 "{label}no smoothed fit meets the tolerance: the points are interpolated"
                             ));
                             finish(&mut exact, q);
                             exact
                         }
-                        None => fit,
+                        exact => match closest {
+                            Some(mut fair) => {
+                                finish(&mut fair, q);
+                                notes.push(format!(
+                                    "{label}no fair curve meets the tolerance (the points are very unevenly spaced): the closest one is {:.2e} from a point",
+                                    fair.max_error()
+                                ));
+                                fair
+                            }
+                            None => exact.unwrap_or(fit),
+                        },
                     });
                 }
                 fit = start_fit(q, degree, count + 1, settings, Some(&fit.params))?;

@@ -147,16 +147,19 @@ impl Section {
                     let u = seg.u0 + s * (seg.u1 - seg.u0);
                     let t = self.to_section_param(j, u);
                     // The direction is read just beside the root, which also classifies
-                    // tangential touches (no change of side: direction 0).
+                    // tangential touches (no change of side: direction 0). At an end of the
+                    // section only one side exists: a curve that ends on the waterline coming
+                    // up from below closes the waterplane there.
                     let eps = 1e-7;
-                    let below = self.point((t - eps).max(0.0))[1] - level;
-                    let above = self.point((t + eps).min(self.pieces.len() as f64))[1] - level;
-                    let direction = if below < 0.0 && above >= 0.0 {
-                        1.0
-                    } else if below >= 0.0 && above < 0.0 {
-                        -1.0
-                    } else {
-                        0.0
+                    let end = self.pieces.len() as f64;
+                    let before = (t - eps >= 0.0).then(|| self.point(t - eps)[1] - level);
+                    let after = (t + eps <= end).then(|| self.point(t + eps)[1] - level);
+                    let direction = match (before, after) {
+                        (Some(b), Some(a)) if b < 0.0 && a >= 0.0 => 1.0,
+                        (Some(b), Some(a)) if b >= 0.0 && a < 0.0 => -1.0,
+                        (Some(b), None) if b < 0.0 => 1.0,
+                        (None, Some(a)) if a < 0.0 => -1.0,
+                        _ => 0.0,
                     };
                     let y = seg.point_local(p, s)[0];
                     if out
