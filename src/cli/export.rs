@@ -45,7 +45,12 @@ pub(super) fn load_fitted(file: &Path) -> Result<(Hull, FittedHull), CliError> {
     let fitted = FittedHull::new(&hull);
     let failed: Vec<String> = fitted
         .failures()
-        .map(|(i, e)| format!("{origin}: station \"{}\" (index {i}): {e}", hull.station_name(i)))
+        .map(|(i, e)| {
+            format!(
+                "{origin}: station \"{}\" (index {i}): {e}",
+                hull.station_name(i)
+            )
+        })
         .collect();
     if failed.is_empty() {
         Ok((hull, fitted))

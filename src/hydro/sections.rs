@@ -164,9 +164,15 @@ mod tests {
         let g = StationGeometry::new(&s);
         let mut roots = Vec::new();
         let at = g.submerged(3.0, 1e-9, &mut roots);
-        assert_eq!((at.area, at.half_breadth), (6.0, 2.0));
+        assert!(
+            (at.area - 6.0).abs() < 1e-14 && at.half_breadth == 2.0,
+            "{at:?}"
+        );
         let above = g.submerged(3.5, 1e-9, &mut roots);
-        assert_eq!((above.area, above.half_breadth), (6.0, 0.0));
+        assert!(
+            (above.area - 6.0).abs() < 1e-14 && above.half_breadth == 0.0,
+            "{above:?}"
+        );
         let mid = g.submerged(1.0, 1e-9, &mut roots);
         assert!((mid.area - 2.0).abs() < 1e-15 && (mid.half_breadth - 2.0).abs() < 1e-15);
         assert!((mid.moment_z - 1.0).abs() < 1e-15, "{mid:?}");

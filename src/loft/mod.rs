@@ -2,7 +2,7 @@
 //! from it.
 //!
 //! Every fitted section is resampled at N equal arc-length steps along its girth
-//! ([`Section::resample_into`], knuckles kept as vertices). Points with the same girth index
+//! ([`crate::spline::Section::resample_into`], knuckles kept as vertices). Points with the same girth index
 //! on neighbouring rows are joined:
 //! - [`LoftKind::Linear`]: straight lines between the stations (a ruled surface);
 //! - [`LoftKind::Smooth`]: a not-a-knot cubic spline in x through every station, per girth
