@@ -114,6 +114,19 @@ fn wigley_meshes_are_closed_outward_and_counted() {
                 "{kind:?}: face {i} at {c:?} has normal {nrm:?} pointing in"
             );
         }
+        // The same seen by a reader of the binary STL: the stored normals point out.
+        let facets = parse_binary_stl(&encode(&mesh, "Wigley", MeshFormat::StlBinary));
+        assert_eq!(facets.len(), mesh.triangles.len());
+        for (n, t) in &facets {
+            let c: Vec<f64> = (0..3)
+                .map(|k| (t[0][k] + t[1][k] + t[2][k]) / 3.0)
+                .collect();
+            assert!(
+                n[1] * c[1] + n[2] * (c[2] - 3.125) > 0.0,
+                "STL facet at {c:?}: normal {n:?}"
+            );
+        }
+        assert!(soup_volume(&facets.iter().map(|f| f.1).collect::<Vec<_>>()) > 0.0);
         // Half-hull area: the loft's sum, the half mesh and the closed mesh agree.
         let half = lo.half_mesh();
         assert_eq!(half.triangles.len(), 2 * intervals * n);
@@ -252,6 +265,11 @@ fn sample_hulls_give_closed_meshes() {
                 mesh.vertices.iter().flatten().all(|c| c.is_finite()),
                 "{name}"
             );
+            // No zero-area triangle is left (their normals would be zero).
+            let flat = (0..mesh.triangles.len())
+                .filter(|&i| mesh.normal(i) == [0.0; 3])
+                .count();
+            assert_eq!(flat, 0, "{name} {:?}: {flat} zero-area triangles", o.kind);
             println!(
                 "{name} {:?}: {} triangles, volume {:.4}",
                 o.kind,

@@ -147,13 +147,14 @@ fn human(hull: &hull::Hull, rows: &[Hydrostatics], many: bool) -> String {
         hull.stations.len(),
         hull.units
     );
-    let (l, b) = match (hull.design.lpp, hull.design.beam) {
-        (Some(l), Some(b)) => (format!("lpp {l}"), format!("beam {b}")),
-        (l, b) => (
-            l.map_or("lwl".to_string(), |l| format!("lpp {l}")),
-            b.map_or("bwl".to_string(), |b| format!("beam {b}")),
-        ),
-    };
+    let l = hull
+        .design
+        .lpp
+        .map_or("lwl".to_string(), |l| format!("lpp {l}"));
+    let b = hull
+        .design
+        .beam
+        .map_or("bwl".to_string(), |b| format!("beam {b}"));
     out += &format!("coefficients on L = {l}, B = {b}\n\n");
     if many {
         out += &table::wide_table(rows, hull.units);
