@@ -5,9 +5,12 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 
 use super::CliError;
-use crate::export::{self, BodyPlanOptions, ExportError};
+use super::hydro::parse_drafts;
+use crate::export::{self, BodyPlanOptions, CurveSeries, ExportError};
 use crate::fitted::FittedHull;
 use crate::hull::{self, Hull};
+use crate::hydro::{HydroModel, Hydrostatics};
+use crate::loft::{self, LoftKind, LoftOptions, MeshFormat};
 
 /// Arguments of `hullfit export`.
 #[derive(Debug, Args)]
@@ -23,9 +26,27 @@ pub struct ExportArgs {
     /// Write the body plan as DXF, every section an exact SPLINE.
     #[arg(long, value_name = "OUT.dxf")]
     pub dxf: Option<PathBuf>,
+    /// Write the curves of form (hydrostatics against draft) as SVG; needs --drafts.
+    #[arg(long, value_name = "OUT.svg", requires = "drafts")]
+    pub hydro_svg: Option<PathBuf>,
+    /// Drafts of the curves of form, FROM:TO:STEP (e.g. 0.5:6.25:0.25).
+    #[arg(long, value_name = "FROM:TO:STEP")]
+    pub drafts: Option<String>,
     /// Girth segments per section (equal arc length).
-    #[arg(long, default_value_t = 1000, value_name = "N")]
+    #[arg(long, default_value_t = loft::DEFAULT_SEGMENTS, value_name = "N")]
     pub segments: usize,
+    /// Mesh: the loft between stations, ruled (linear) or a cubic spline in x (smooth).
+    #[arg(long, value_enum, default_value_t = LoftArg::Linear)]
+    pub loft: LoftArg,
+    /// Mesh, smooth loft: intermediate sections per station interval.
+    #[arg(long, default_value_t = loft::DEFAULT_BETWEEN, value_name = "K")]
+    pub between: usize,
+    /// Mesh: ASCII STL instead of binary.
+    #[arg(long)]
+    pub ascii: bool,
+    /// Mesh: only the open starboard surface, instead of the closed full hull.
+    #[arg(long)]
+    pub half: bool,
     /// Body plans: overlay the offsets (the fit points).
     #[arg(long)]
     pub points: bool,
@@ -35,6 +56,15 @@ pub struct ExportArgs {
     /// SVG body plan: pixels per metre of hull (default: at least 4000 px across).
     #[arg(long, value_name = "PX")]
     pub scale: Option<f64>,
+}
+
+/// The loft between stations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum LoftArg {
+    /// Straight lines between stations (a ruled surface).
+    Linear,
+    /// A cubic spline in x through corresponding points, with intermediate sections.
+    Smooth,
 }
 
 /// Loads and fits the hull, refusing hulls whose stations cannot all be fitted.
@@ -77,9 +107,10 @@ fn note_overwrite(path: &Path) {
 
 /// Runs `hullfit export`.
 pub fn run(args: &ExportArgs) -> Result<(), CliError> {
-    if args.mesh.is_none() && args.svg.is_none() && args.dxf.is_none() {
+    if args.mesh.is_none() && args.svg.is_none() && args.dxf.is_none() && args.hydro_svg.is_none() {
         return Err(CliError::usage(
-            "export: nothing to write; give --mesh OUT.stl|OUT.obj, --svg OUT.svg or --dxf OUT.dxf",
+            "export: nothing to write; give --mesh OUT.stl|OUT.obj, --svg OUT.svg, --dxf OUT.dxf \
+             or --hydro-svg OUT.svg --drafts FROM:TO:STEP",
         ));
     }
     if args.segments == 0 {
@@ -105,10 +136,80 @@ pub fn run(args: &ExportArgs) -> Result<(), CliError> {
         eprintln!("hullfit: wrote the DXF body plan to {}", path.display());
     }
     if let Some(path) = &args.mesh {
-        return Err(CliError::usage(format!(
-            "export: {}: mesh export needs the loft module",
+        let format = MeshFormat::from_path(path, args.ascii).ok_or_else(|| {
+            CliError::usage(format!(
+                "export: {}: a mesh file must end in .stl or .obj",
+                path.display()
+            ))
+        })?;
+        let opts = LoftOptions {
+            segments: args.segments,
+            kind: match args.loft {
+                LoftArg::Linear => LoftKind::Linear,
+                LoftArg::Smooth => LoftKind::Smooth,
+            },
+            between: args.between,
+        };
+        let lofted = loft::loft(&fitted, &opts)
+            .map_err(|e| CliError::data(format!("{}: {e}", args.file.display())))?;
+        let mesh = if args.half {
+            lofted.half_mesh()
+        } else {
+            lofted.closed_mesh()
+        };
+        note_overwrite(path);
+        loft::write_mesh(path, &mesh, &hull.name, format)
+            .map_err(|e| CliError::io(e.to_string()))?;
+        eprintln!(
+            "hullfit: wrote {} triangles to {}",
+            mesh.triangles.len(),
             path.display()
-        )));
+        );
+    }
+    if let (Some(path), Some(spec)) = (&args.hydro_svg, &args.drafts) {
+        let drafts = parse_drafts(spec).map_err(CliError::usage)?;
+        let model = HydroModel::new(&hull, &fitted)
+            .map_err(|e| CliError::data(format!("{}: {e}", args.file.display())))?;
+        let rows = model
+            .table(&drafts)
+            .map_err(|e| CliError::usage(format!("{}: {e}", args.file.display())))?;
+        let title = format!("{}: curves of form", hull.name);
+        let series = curves_of_form(&rows, hull.units.as_str());
+        note_overwrite(path);
+        export::write_curves_of_form_svg(path, &title, hull.units.as_str(), &drafts, &series)
+            .map_err(|e| export_error(path, e))?;
+        eprintln!("hullfit: wrote the curves of form to {}", path.display());
     }
     Ok(())
+}
+
+/// The quantities of a curves-of-form sheet, in the order commercial sheets show them.
+fn curves_of_form(rows: &[Hydrostatics], u: &str) -> Vec<CurveSeries> {
+    let metric = u == "m";
+    let series = |name: &str, unit: String, f: &dyn Fn(&Hydrostatics) -> Option<f64>| CurveSeries {
+        name: name.to_string(),
+        unit,
+        values: rows.iter().map(|r| f(r).unwrap_or(f64::NAN)).collect(),
+    };
+    let mut out = vec![
+        series(
+            "Displacement",
+            if metric {
+                "t".into()
+            } else {
+                format!("ρ·{u}³")
+            },
+            &|r| Some(r.displacement),
+        ),
+        series("KB", u.into(), &|r| Some(r.vcb)),
+        series("LCB", format!("{u} from AP"), &|r| Some(r.lcb)),
+        series("LCF", format!("{u} from AP"), &|r| Some(r.lcf)),
+        series("WPA", format!("{u}²"), &|r| Some(r.wpa)),
+        series("BMt", u.into(), &|r| Some(r.bmt)),
+    ];
+    if metric {
+        out.push(series("TPC", "t/cm".into(), &|r| r.tpc));
+        out.push(series("MCT 1 cm", "t·m/cm".into(), &|r| r.mct));
+    }
+    out
 }
