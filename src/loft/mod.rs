@@ -191,12 +191,26 @@ pub struct Loft {
     pub weld_tolerance: f64,
 }
 
-/// Lofts the fitted sections of a hull.
+/// Every fitted section of a hull resampled at N equal arc-length steps: the first half of
+/// the loft, which [`Resampled::loft`] joins into a surface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Resampled {
+    /// For each station in the loft: its index in the hull and its x.
+    stations: Vec<(usize, f64)>,
+    /// Girth samples per station (N + 1).
+    girth: usize,
+    /// `[x, y, z]`, station after station.
+    points: Vec<[f64; 3]>,
+    /// Stations left out because their fit failed.
+    skipped: Vec<SkippedStation>,
+}
+
+/// Resamples every fitted section of a hull at `segments` equal arc-length steps.
 ///
-/// Stations whose fit failed are left out and listed in [`Loft::skipped`]; the loft joins
-/// the stations on either side of them. Positions must increase strictly along the hull.
-pub fn loft(fitted: &FittedHull, opts: &LoftOptions) -> Result<Loft, LoftError> {
-    let n = opts.segments;
+/// Stations whose fit failed are left out and listed (they end up in [`Loft::skipped`]);
+/// positions must increase strictly along the hull.
+pub fn resample_stations(fitted: &FittedHull, segments: usize) -> Result<Resampled, LoftError> {
+    let n = segments;
     if n == 0 || n > MAX_SEGMENTS {
         return Err(LoftError::Segments { segments: n });
     }
@@ -233,52 +247,77 @@ pub fn loft(fitted: &FittedHull, opts: &LoftOptions) -> Result<Loft, LoftError> 
             skipped: skipped.len(),
         });
     }
-    let between = opts.effective_between();
-    let rows = (used.len() - 1) * (between + 1) + 1;
-    let vertices = rows.saturating_mul(girth);
+    let vertices = used.len().saturating_mul(girth);
     if vertices > MAX_VERTICES {
         return Err(LoftError::TooLarge { vertices });
     }
-
-    // The stations' own rows, resampled into one reused buffer.
-    let mut station_pts: Vec<[f64; 3]> = Vec::with_capacity(used.len() * girth);
+    // One reused buffer for every section.
+    let mut points: Vec<[f64; 3]> = Vec::with_capacity(used.len() * girth);
     let mut buf: Vec<Vec2> = Vec::with_capacity(girth);
     for &(index, x, section) in &used {
         section.resample_into(n, &mut buf);
         if buf.len() != girth || buf.iter().flatten().any(|c| !c.is_finite()) {
             return Err(LoftError::NonFinite { index });
         }
-        station_pts.extend(buf.iter().map(|p| [x, p[0], p[1]]));
+        points.extend(buf.iter().map(|p| [x, p[0], p[1]]));
     }
-    let station_xs: Vec<f64> = used.iter().map(|u| u.1).collect();
-
-    let (xs, stations, mut points) = if between == 0 {
-        (
-            station_xs,
-            used.iter().map(|u| Some(u.0)).collect(),
-            station_pts,
-        )
-    } else {
-        smooth_rows(&station_xs, &used, &station_pts, girth, between)
-    };
-
-    let weld_tolerance = WELD_RELATIVE * extent(&points);
-    for p in &mut points {
-        // A spline through the stations can dip past the centreline near a stem: the mesh
-        // keeps to the starboard half-space (y ≥ 0), and the centreline is exactly y = 0.
-        if !(p[1] > weld_tolerance) {
-            p[1] = 0.0;
-        }
-    }
-    Ok(Loft {
-        xs,
-        stations,
+    Ok(Resampled {
+        stations: used.iter().map(|u| (u.0, u.1)).collect(),
         girth,
         points,
         skipped,
-        options: *opts,
-        weld_tolerance,
     })
+}
+
+/// Lofts the fitted sections of a hull: [`resample_stations`], then [`Resampled::loft`].
+pub fn loft(fitted: &FittedHull, opts: &LoftOptions) -> Result<Loft, LoftError> {
+    resample_stations(fitted, opts.segments)?.loft(opts)
+}
+
+impl Resampled {
+    /// Joins the resampled sections into the lofted surface (`opts.segments` is the one they
+    /// were resampled with).
+    pub fn loft(&self, opts: &LoftOptions) -> Result<Loft, LoftError> {
+        let girth = self.girth;
+        let between = opts.effective_between();
+        let rows = (self.stations.len() - 1) * (between + 1) + 1;
+        let vertices = rows.saturating_mul(girth);
+        if vertices > MAX_VERTICES {
+            return Err(LoftError::TooLarge { vertices });
+        }
+        let station_xs: Vec<f64> = self.stations.iter().map(|u| u.1).collect();
+        let (xs, stations, mut points) = if between == 0 {
+            (
+                station_xs,
+                self.stations.iter().map(|u| Some(u.0)).collect(),
+                self.points.clone(),
+            )
+        } else {
+            smooth_rows(&station_xs, &self.stations, &self.points, girth, between)
+        };
+
+        let weld_tolerance = WELD_RELATIVE * extent(&points);
+        for p in &mut points {
+            // A spline through the stations can dip past the centreline near a stem: the
+            // mesh keeps to the starboard half-space (y ≥ 0), and the centreline is exactly
+            // y = 0.
+            if !(p[1] > weld_tolerance) {
+                p[1] = 0.0;
+            }
+        }
+        Ok(Loft {
+            xs,
+            stations,
+            girth,
+            points,
+            skipped: self.skipped.clone(),
+            options: LoftOptions {
+                segments: girth - 1,
+                ..*opts
+            },
+            weld_tolerance,
+        })
+    }
 }
 
 type Rows = (Vec<f64>, Vec<Option<usize>>, Vec<[f64; 3]>);
@@ -287,7 +326,7 @@ type Rows = (Vec<f64>, Vec<Option<usize>>, Vec<[f64; 3]>);
 /// coordinate a not-a-knot spline in x per girth index.
 fn smooth_rows(
     xs: &[f64],
-    used: &[(usize, f64, &crate::spline::Section)],
+    used: &[(usize, f64)],
     station_pts: &[[f64; 3]],
     girth: usize,
     between: usize,
