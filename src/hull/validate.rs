@@ -13,6 +13,9 @@ use crate::spline::basis::MAX_DEGREE;
 /// Coordinates and lengths larger than this (in hull units) are taken for typing errors.
 pub const MAX_MAGNITUDE: f64 = 1e12;
 
+/// The most points one station may have: beyond it a fit would stall, not help.
+pub const MAX_POINTS_PER_STATION: usize = 100_000;
+
 /// A girth that turns by more than this many degrees between consecutive segments doubles
 /// back on itself.
 pub const DOUBLE_BACK_DEGREES: f64 = 170.0;
@@ -256,6 +259,18 @@ fn check_station(
             .and_then(|s| s.point.get(k).or(s.points.as_ref()))
             .or(table)
     };
+    if station.points.len() > MAX_POINTS_PER_STATION {
+        return Err(src.invalid(
+            spans.and_then(|s| s.points.as_ref()).or(table),
+            format!("{label}, points"),
+            format!(
+                "the station has {} points, more than the {MAX_POINTS_PER_STATION} hullfit \
+                 fits in one section; thin the offsets out (a section rarely needs more \
+                 than a few hundred)",
+                station.points.len()
+            ),
+        ));
+    }
     for (k, p) in station.points.iter().enumerate() {
         let what = format!("{label}, point {k}");
         let problem = magnitude_problem("y", p[0])
