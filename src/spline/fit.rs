@@ -793,6 +793,11 @@ fn finish(fit: &mut PieceFit, q: &[Vec2]) {
 /// needless extra control point.
 const SEARCH_MIN_IMPROVEMENT: f64 = 0.05;
 
+/// The share of `tolerance` that the automatic count allows the section area to differ from
+/// the interpolating curve's: the volume integrates these errors along the hull, and 0.01 %
+/// keeps a Wigley hull's volume within 0.02 % of the closed form.
+const AREA_TOLERANCE_SHARE: f64 = 0.2;
+
 /// The most control points of the curve whose area the automatic count must keep.
 const AREA_REFERENCE_MAX_COUNT: usize = 32;
 
@@ -870,8 +875,8 @@ fn fit_run(
                 .filter(|f| f.max_error() <= reference_error);
             let area_ref = reference.as_ref().map(|f| f.curve.area());
             let interpolant = reference.filter(|_| reference_count == points);
-            let area_allowance =
-                area_ref.map(|a| settings.tolerance * (a.abs() + 1e-3 * diag * diag));
+            let area_allowance = area_ref
+                .map(|a| AREA_TOLERANCE_SHARE * settings.tolerance * (a.abs() + 1e-3 * diag * diag));
             let passes = |f: &PieceFit| {
                 f.sound
                     && f.max_error() <= target
