@@ -114,9 +114,10 @@ fn wigley_sample_file_with_default_fit_settings() {
     let hull = load_hull(&path).unwrap();
     let fitted = FittedHull::new(&hull);
     let h = hydrostatics(&hull, &fitted, T).unwrap();
-    // The default smoothing (mu = 1e-4) takes ~2.5e-4 off every section's area; the length
-    // integration adds nothing measurable (the areas are quadratic in x).
-    check_design_draft(&h, 4e-4, 1e-3);
+    // The automatic control-point count keeps every section's area within 1e-4 of the
+    // interpolant's; the length integration adds nothing measurable (the areas are
+    // quadratic in x). So the defaults meet the 0.02 % target too.
+    check_design_draft(&h, 2e-4, 1e-3);
     let sum: f64 = fitted.sections().map(|(_, s)| s.area()).sum();
     let exact_sum: f64 = (0..21)
         .map(|k| {
