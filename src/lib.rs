@@ -13,3 +13,4 @@ pub mod fitted;
 pub mod hull;
 pub mod shapes;
 pub mod spline;
+pub mod tui;

@@ -30,7 +30,11 @@ fn end_points_are_interpolated_to_round_off() {
             let (first, last) = (case.points[0], *case.points.last().unwrap());
             for (got, want) in [(f.section.start(), first), (f.section.end(), last)] {
                 let d = (got[0] - want[0]).hypot(got[1] - want[1]);
-                assert!(d < 1e-12, "{} {knots:?}: end {got:?} vs {want:?}", case.name);
+                assert!(
+                    d < 1e-12,
+                    "{} {knots:?}: end {got:?} vs {want:?}",
+                    case.name
+                );
             }
         }
     }
@@ -52,7 +56,10 @@ fn a_cubic_polynomial_curve_is_reproduced_exactly() {
             let t = k as f64 / 100.0;
             let (c, p) = (f.section.point(t), poly(t));
             let d = (c[0] - p[0]).hypot(c[1] - p[1]);
-            assert!(d < 1e-12, "count {count}, t = {t}: curve {c:?}, polynomial {p:?}");
+            assert!(
+                d < 1e-12,
+                "count {count}, t = {t}: curve {c:?}, polynomial {p:?}"
+            );
         }
         assert!(f.rms < 1e-13, "count {count}: rms {}", f.rms);
     }
@@ -67,7 +74,12 @@ fn closed_form_areas() {
         ..interp(&w)
     };
     let f = fit_section(&w.points, &[], &uniform).unwrap();
-    assert!(rel(f.area, w.area) < 1e-13, "Wigley, uniform: {} vs {}", f.area, w.area);
+    assert!(
+        rel(f.area, w.area) < 1e-13,
+        "Wigley, uniform: {} vs {}",
+        f.area,
+        w.area
+    );
     let cases = [
         (shapes::wigley(5.0, 6.25, 11), 1e-7),
         (shapes::quarter_circle(5.0, 25), 1e-7),
@@ -90,7 +102,11 @@ fn closed_form_areas() {
 fn arc_lengths_of_a_line_and_a_quarter_circle() {
     let line: Vec<Vec2> = (0..=6).map(|j| [0.6 * j as f64, 0.8 * j as f64]).collect();
     let f = fit_section(&line, &[], &FitSettings::default()).unwrap();
-    assert!((f.arc_length - 6.0).abs() < 1e-13, "line length {}", f.arc_length);
+    assert!(
+        (f.arc_length - 6.0).abs() < 1e-13,
+        "line length {}",
+        f.arc_length
+    );
     let circle = shapes::quarter_circle(5.0, 41);
     let f = fit_section(&circle.points, &[], &interp(&circle)).unwrap();
     let want = circle.arc_length.unwrap();
@@ -185,8 +201,15 @@ fn interpolation_is_at_least_as_accurate_as_the_median_peer() {
             .unwrap();
         let f = fit_section(&case.points, &case.knuckles, &interp(&case)).unwrap();
         let err = 100.0 * rel(f.area, case.area);
-        assert!(err <= peer, "{name}: {err:.3e} % vs median peer {peer:.3e} %");
-        assert!(f.max_error < 1e-9, "{name}: not interpolating ({})", f.max_error);
+        assert!(
+            err <= peer,
+            "{name}: {err:.3e} % vs median peer {peer:.3e} %"
+        );
+        assert!(
+            f.max_error < 1e-9,
+            "{name}: not interpolating ({})",
+            f.max_error
+        );
     }
 }
 
@@ -274,7 +297,11 @@ fn the_rms_is_the_closest_point_rms() {
 #[test]
 fn the_same_hull_in_mm_gives_the_same_curve_scaled() {
     for case in shapes::peer_cases() {
-        let mm: Vec<Vec2> = case.points.iter().map(|p| [p[0] * 1e3, p[1] * 1e3]).collect();
+        let mm: Vec<Vec2> = case
+            .points
+            .iter()
+            .map(|p| [p[0] * 1e3, p[1] * 1e3])
+            .collect();
         let s = FitSettings::default();
         let a = fit_section(&case.points, &case.knuckles, &s).unwrap();
         let b = fit_section(&mm, &case.knuckles, &s).unwrap();
@@ -316,7 +343,11 @@ fn degenerate_input_does_not_panic() {
     // Repeated points are counted once, with a note.
     let rep = [[0.0, 0.0], [1.0, 1.0], [1.0, 1.0], [2.0, 3.0], [2.5, 5.0]];
     let f = fit_section(&rep, &[], &s).unwrap();
-    assert!(f.notes.iter().any(|n| n.contains("repeats")), "{:?}", f.notes);
+    assert!(
+        f.notes.iter().any(|n| n.contains("repeats")),
+        "{:?}",
+        f.notes
+    );
     assert_eq!(f.errors.len(), rep.len());
     // All points on the centreline: zero area.
     let stem: Vec<Vec2> = (0..6).map(|j| [0.0, j as f64]).collect();

@@ -475,9 +475,9 @@ fn solve_kkt(
     // Reject near-singular systems: their solutions interpolate to a few digits only, with
     // loops between the points. The pivot ratio is a cheap lower bound of the condition.
     let pivots = lu.u().diagonal();
-    let (lo, hi) = pivots
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(lo, hi), v| (lo.min(v.abs()), hi.max(v.abs())));
+    let (lo, hi) = pivots.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
+        (lo.min(v.abs()), hi.max(v.abs()))
+    });
     if !(lo > MIN_PIVOT_RATIO * hi) {
         return None;
     }
@@ -724,7 +724,14 @@ fn refine(
                 }
             })
             .collect();
-        let curve = solve_curve(q, &next, degree, fit.curve.knots(), count, settings.smoothing)?;
+        let curve = solve_curve(
+            q,
+            &next,
+            degree,
+            fit.curve.knots(),
+            count,
+            settings.smoothing,
+        )?;
         let (params, sq_errors) = project_all(&curve, q, &next, Some(REPARAM_NEWTON_STEPS));
         let new: f64 = sq_errors.iter().sum();
         // Compare RMS values (square roots of the sums).
@@ -800,7 +807,15 @@ fn fit_run(
                 count = count.max(2);
             }
             let mut fit = start_fit(q, degree, count, settings, None)?;
-            refine(&mut fit, q, settings, diag, full, REPARAM_MIN_IMPROVEMENT, None)?;
+            refine(
+                &mut fit,
+                q,
+                settings,
+                diag,
+                full,
+                REPARAM_MIN_IMPROVEMENT,
+                None,
+            )?;
             finish(&mut fit, q);
             Ok(fit)
         }
@@ -828,7 +843,15 @@ fn fit_run(
             let mut warm: Option<Vec<f64>> = None;
             let mut candidate = |count: usize| -> Result<PieceFit, FitError> {
                 let mut fit = start_fit(q, degree, count, settings, warm.as_deref())?;
-                refine(&mut fit, q, settings, diag, full, SEARCH_MIN_IMPROVEMENT, Some(&passes))?;
+                refine(
+                    &mut fit,
+                    q,
+                    settings,
+                    diag,
+                    full,
+                    SEARCH_MIN_IMPROVEMENT,
+                    Some(&passes),
+                )?;
                 warm = Some(fit.params.clone());
                 Ok(fit)
             };
@@ -862,7 +885,15 @@ fn fit_run(
             // The last refinement can move the curve off a criterion it met during the
             // search: then one more control point.
             loop {
-                refine(&mut fit, q, settings, diag, full, REPARAM_MIN_IMPROVEMENT, None)?;
+                refine(
+                    &mut fit,
+                    q,
+                    settings,
+                    diag,
+                    full,
+                    REPARAM_MIN_IMPROVEMENT,
+                    None,
+                )?;
                 finish(&mut fit, q);
                 let count = fit.curve.control().len();
                 if passes(&fit) || count >= points {

@@ -1,0 +1,86 @@
+//! Shared by the TUI tests: a deterministic Wigley hull, key helpers and a renderer.
+
+#![allow(dead_code)]
+
+use hullfit::hull::{Design, Hull, Station};
+use hullfit::tui::keymap::parse_key;
+use hullfit::tui::{App, Effect, Keymap, Msg, update};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+
+/// L, B, T of the Wigley hull.
+pub const L: f64 = 100.0;
+pub const B: f64 = 10.0;
+pub const T: f64 = 6.25;
+
+/// The Wigley hull y = (B/2)(1 − (2ξ/L)²)(1 − (d/T)²), 21 stations × 11 waterlines, with the
+/// end stations given a small width so every station fits.
+pub fn wigley() -> Hull {
+    let stations = (0..=20)
+        .map(|i| {
+            let x = L * i as f64 / 20.0;
+            let xi = x - L / 2.0;
+            let long = (1.0 - (2.0 * xi / L).powi(2)).max(0.02);
+            let points = (0..=10)
+                .map(|k| {
+                    let z = T * k as f64 / 10.0;
+                    let d = T - z;
+                    [B / 2.0 * long * (1.0 - (d / T).powi(2)), z]
+                })
+                .collect();
+            Station::new(x, points)
+        })
+        .collect();
+    Hull {
+        name: "Wigley hull".into(),
+        design: Design {
+            lpp: Some(L),
+            beam: Some(B),
+            draft: Some(T),
+            depth: Some(8.0),
+            density: Some(1.025),
+        },
+        stations,
+        ..Hull::default()
+    }
+}
+
+/// An editor on the Wigley hull, cursor on station 10 (amidships), as if read from
+/// `wigley.toml`.
+pub fn app() -> App {
+    let mut app = App::new(wigley(), Some("wigley.toml".into()), Keymap::default());
+    app.sel.station = 10;
+    app
+}
+
+/// Feeds keys written as in the keys file, separated by spaces (`"j j 3 . 5 Enter"`).
+pub fn keys(app: &mut App, text: &str) -> Vec<Effect> {
+    let mut effects = Vec::new();
+    for token in text.split_whitespace() {
+        let key = parse_key(token).unwrap_or_else(|| panic!("bad key {token}"));
+        effects.extend(update(app, Msg::Key(key)));
+    }
+    effects
+}
+
+/// Types text character by character (for values and file names).
+pub fn type_text(app: &mut App, text: &str) {
+    for c in text.chars() {
+        update(app, Msg::Key(hullfit::tui::Key::char(c)));
+    }
+}
+
+/// The screen as text, one line per row.
+pub fn render(app: &App, width: u16, height: u16) -> String {
+    let mut term = Terminal::new(TestBackend::new(width, height)).expect("test backend");
+    term.draw(|f| hullfit::tui::view(app, f)).expect("draws");
+    let buf = term.backend().buffer();
+    let mut out = String::new();
+    for y in 0..height {
+        for x in 0..width {
+            out.push_str(buf[(x, y)].symbol());
+        }
+        out.push('\n');
+    }
+    out
+}
