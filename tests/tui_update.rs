@@ -453,6 +453,7 @@ fn saved(app: &mut App, path: &str) -> Vec<Effect> {
             path: PathBuf::from(path),
             text: String::new(),
             stamp: DiskStamp::of(b"", None),
+            problem: None,
         },
     )
 }

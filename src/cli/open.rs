@@ -1,16 +1,32 @@
 //! `hullfit [FILE]`: the editor on a terminal, the hull summary otherwise.
-//!
-//! The editor is not built yet: on a terminal this prints the summary too, with a note.
 
 use std::io::IsTerminal;
 use std::path::Path;
 
-use super::{CliError, TuiArgs};
-use crate::hull;
+use super::{CliError, Marker, TuiArgs};
+use crate::{hull, tui};
 
 /// Opens FILE in the editor, or prints its summary when stdout is not a terminal (or with
 /// `--summary`). Without FILE there is nothing to summarise: a short note goes to stderr.
 pub fn run(file: Option<&Path>, args: &TuiArgs) -> Result<(), CliError> {
+    if !args.summary && std::io::stdout().is_terminal() && std::io::stdin().is_terminal() {
+        let opts = tui::TuiOptions {
+            marker: match args.marker {
+                Marker::Braille => tui::PlotMarker::Braille,
+                Marker::Halfblock => tui::PlotMarker::HalfBlock,
+                Marker::Dot => tui::PlotMarker::Dot,
+            },
+            keys: args.keys.clone(),
+        };
+        return tui::run(file, &opts).map_err(|e| {
+            let message = e.to_string();
+            if e.is_io() {
+                CliError::io(message)
+            } else {
+                CliError::data(message)
+            }
+        });
+    }
     let Some(path) = file else {
         eprintln!(
             "hullfit: no hull file given: a new, empty hull (0 stations). Give a hull file \
@@ -20,12 +36,6 @@ pub fn run(file: Option<&Path>, args: &TuiArgs) -> Result<(), CliError> {
         return Ok(());
     };
     let hull = hull::load_hull(path)?;
-    if args.summary || !std::io::stdout().is_terminal() {
-        print!("{}", hull::summary(&hull));
-    } else {
-        // The editor's place; until it exists, the summary with a note.
-        print!("{}", hull::summary(&hull));
-        eprintln!("hullfit: the interactive editor is not available yet; this is the summary");
-    }
+    print!("{}", hull::summary(&hull));
     Ok(())
 }

@@ -165,6 +165,8 @@ pub enum Msg {
         text: String,
         /// The file's state on disk after the save.
         stamp: DiskStamp,
+        /// Why the saved hull would not load yet (it fails the hull file's checks), if so.
+        problem: Option<String>,
     },
     /// The event loop did not save: the file exists or changed on disk. Ask first.
     SaveBlocked {
@@ -244,16 +246,21 @@ pub struct App {
 }
 
 impl App {
-    /// An editor on `hull`, as read from `file` (None: a new hull).
+    /// An editor on `hull`, as read from `file` (None: a new hull), on the middle station.
     pub fn new(hull: Hull, file: Option<PathBuf>, keymap: Keymap) -> App {
         let fitted = FittedHull::new(&hull);
+        // Start amidships, where the section is most telling.
+        let sel = Selection {
+            station: hull.stations.len() / 2,
+            ..Selection::default()
+        };
         App {
             hull,
             fitted,
             file,
             original_text: None,
             disk: None,
-            sel: Selection::default(),
+            sel,
             pane: Pane::default(),
             mode: Mode::Table,
             view: CentreView::Section,
@@ -291,6 +298,16 @@ impl App {
     /// The keys typed so far of an unfinished sequence (e.g. the first `d` of `dd`).
     pub fn pending_keys(&self) -> &[Key] {
         &self.pending
+    }
+
+    /// Shows an informative message in the status line.
+    pub fn set_status_info(&mut self, text: impl Into<String>) {
+        self.info(text);
+    }
+
+    /// Shows an error in the status line.
+    pub fn set_status_error(&mut self, text: impl Into<String>) {
+        self.error(text);
     }
 
     fn info(&mut self, text: impl Into<String>) {
@@ -462,8 +479,19 @@ fn sync_fits(fitted: &mut FittedHull, old: &Hull, new: &Hull) {
 pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
     match msg {
         Msg::Key(key) => on_key(app, key),
-        Msg::Saved { path, text, stamp } => {
-            app.info(format!("saved {}", path.display()));
+        Msg::Saved {
+            path,
+            text,
+            stamp,
+            problem,
+        } => {
+            match problem {
+                None => app.info(format!("saved {}", path.display())),
+                Some(p) => app.error(format!(
+                    "saved {}, but it will not open until this is fixed: {p}",
+                    path.display()
+                )),
+            }
             app.file = Some(path);
             app.original_text = Some(text);
             app.disk = Some(stamp);

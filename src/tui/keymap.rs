@@ -165,8 +165,7 @@ pub fn parse_key(text: &str) -> Option<Key> {
     Some(key)
 }
 
-/// Parses a binding: keys separated by spaces (`d d`, `g g`), or a run of plain characters
-/// (`dd`) that is not a key name.
+/// Parses a binding: keys separated by spaces (`d d`, `g g`), or two plain characters (`dd`).
 pub fn parse_sequence(text: &str) -> Option<Vec<Key>> {
     let tokens: Vec<&str> = text.split_whitespace().collect();
     if tokens.is_empty() {
@@ -175,9 +174,8 @@ pub fn parse_sequence(text: &str) -> Option<Vec<Key>> {
     if let [one] = tokens.as_slice()
         && parse_key(one).is_none()
     {
-        return (one.chars().count() <= 3)
-            .then(|| one.chars().map(Key::char).collect::<Vec<_>>())
-            .filter(|v| v.len() > 1);
+        // Only two characters: a longer word is more likely a misspelt key name.
+        return (one.chars().count() == 2).then(|| one.chars().map(Key::char).collect());
     }
     tokens.into_iter().map(parse_key).collect()
 }

@@ -2,16 +2,77 @@
 //! with live fits, for engineers over SSH.
 //!
 //! The code follows the model/update/view split of the ratatui examples: [`app`] holds the
-//! state and the pure [`app::update`], [`view`] draws it, [`keymap`] maps keys to actions.
+//! state and the pure [`app::update`], [`view`] draws it, [`keymap`] maps keys to actions,
+//! and [`runtime`] is the event loop on the real terminal.
 
 pub mod app;
 pub mod files;
 pub mod keymap;
 pub mod plot;
+pub mod recover;
+pub mod runtime;
 pub mod theme;
 pub mod view;
+
+use std::path::{Path, PathBuf};
 
 pub use app::{App, Effect, Msg, update};
 pub use keymap::{Action, Key, Keymap, KeymapError};
 pub use theme::{Look, PlotMarker};
 pub use view::view;
+
+/// How the editor is started (the `--marker` and `--keys` flags).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct TuiOptions {
+    /// The plot marker.
+    pub marker: PlotMarker,
+    /// A keys file overriding the built-in bindings in part; None: the user's
+    /// `~/.config/hullfit/keys.toml` when it exists.
+    pub keys: Option<PathBuf>,
+}
+
+/// Why the editor could not start or had to stop.
+#[derive(Debug, thiserror::Error)]
+pub enum TuiError {
+    /// The hull file could not be read or is not a valid hull.
+    #[error(transparent)]
+    Hull(Box<crate::hull::HullError>),
+    /// The keys file could not be read.
+    #[error("{path}: cannot read the keys file: {source}")]
+    KeysFile {
+        /// The file.
+        path: String,
+        /// The operating system's reason.
+        source: std::io::Error,
+    },
+    /// The keys file is not valid.
+    #[error(transparent)]
+    Keys(#[from] KeymapError),
+    /// The terminal could not be set up, read or drawn to.
+    #[error("terminal: {0}")]
+    Terminal(std::io::Error),
+}
+
+impl From<crate::hull::HullError> for TuiError {
+    fn from(e: crate::hull::HullError) -> Self {
+        TuiError::Hull(Box::new(e))
+    }
+}
+
+impl TuiError {
+    /// True for failures to read or write a file or the terminal (exit code 74); false for bad
+    /// data in the hull or keys file (65).
+    pub fn is_io(&self) -> bool {
+        match self {
+            TuiError::Hull(e) => e.is_io(),
+            TuiError::KeysFile { .. } | TuiError::Terminal(_) => true,
+            TuiError::Keys(_) => false,
+        }
+    }
+}
+
+/// Opens FILE (a new hull when None) in the editor on this terminal and runs until the user
+/// quits. The terminal is restored on return, on error and on panic.
+pub fn run(file: Option<&Path>, opts: &TuiOptions) -> Result<(), TuiError> {
+    runtime::run(file, opts)
+}

@@ -69,7 +69,7 @@ pub fn view(app: &App, frame: &mut Frame) {
     }
 }
 
-/// Decimals for lengths: about 0.1 ‰ of the hull's section size (3 for a ship in metres,
+/// Decimals for lengths: about 1 ‰ of the hull's section size (3 for a ship in metres,
 /// 0 for one in millimetres).
 fn decimals(app: &App) -> usize {
     let pts: Vec<Vec2> = app
@@ -82,7 +82,7 @@ fn decimals(app: &App) -> usize {
     if !(d > 0.0) {
         return 3;
     }
-    (4.0 - d.log10().floor()).clamp(0.0, 6.0) as usize
+    (3.0 - d.log10().floor()).clamp(0.0, 6.0) as usize
 }
 
 /// `v` with up to `n` significant digits, switching to exponent form for very small or
@@ -413,7 +413,11 @@ fn draw_section(app: &App, frame: &mut Frame, area: Rect) {
     let draft = app.hull.design.draft;
     let mut extent: Vec<Vec2> = st.points.clone();
     extent.extend(curves.iter().flatten().flatten().copied());
-    extent.extend(control.iter().flat_map(|(c, _)| c.iter().copied()));
+    // The control points of an unclamped spline lie well outside the curve: they set the
+    // scale only where they are being edited.
+    if app.mode == Mode::Control {
+        extent.extend(control.iter().flat_map(|(c, _)| c.iter().copied()));
+    }
     extent.push([0.0, extent.first().map_or(0.0, |p| p[1])]);
     if let Some(t) = draft {
         extent.push([0.0, t]);
@@ -477,26 +481,61 @@ fn draw_section(app: &App, frame: &mut Frame, area: Rect) {
                     });
                 }
             }
-            if let Some(t) = draft {
-                ctx.print(
-                    bx[1] - 3.0 * dot * 2.0,
-                    t,
-                    Span::styled("WL", Style::new().fg(look.waterline())),
-                );
-            }
-            let highlight = Style::new()
-                .fg(look.selected())
-                .add_modifier(Modifier::BOLD);
-            if control_mode {
-                if let Some(p) = sel_control {
-                    ctx.print(p[0], p[1], Span::styled("◆", highlight));
-                }
-            } else if let Some(p) = sel_point {
-                ctx.print(p[0], p[1], Span::styled("●", highlight));
-            }
         });
     frame.render_widget(canvas, canvas_area);
+    // Labels and highlights go straight into the buffer, in the cells the canvas put the
+    // points in (its own labels use a slightly different mapping).
+    let buf = frame.buffer_mut();
+    let marker = app.look.marker;
+    if let Some(t) = draft
+        && let Some((_, row)) = canvas_cell(bx, by, canvas_area, marker, [bx[0], t])
+    {
+        let x = canvas_area.right().saturating_sub(3);
+        buf.set_string(x, row, "WL", Style::new().fg(look.waterline()));
+    }
+    let highlight = Style::new()
+        .fg(look.selected())
+        .add_modifier(Modifier::BOLD);
+    let (glyph, at) = if control_mode {
+        ("◆", sel_control)
+    } else {
+        ("●", sel_point)
+    };
+    if let Some((col, row)) = at.and_then(|p| canvas_cell(bx, by, canvas_area, marker, p)) {
+        buf.set_string(col, row, glyph, highlight);
+    }
     draw_ticks(app, frame, areas, bx, by);
+}
+
+/// The cell of the canvas in `area` that the canvas paints the point `p` in (the same
+/// arithmetic as ratatui's painter), None outside the bounds.
+fn canvas_cell(
+    bx: [f64; 2],
+    by: [f64; 2],
+    area: Rect,
+    marker: super::theme::PlotMarker,
+    p: Vec2,
+) -> Option<(u16, u16)> {
+    let (per_x, per_y) = match marker {
+        super::theme::PlotMarker::Braille => (2.0, 4.0),
+        super::theme::PlotMarker::HalfBlock => (1.0, 2.0),
+        super::theme::PlotMarker::Dot => (1.0, 1.0),
+    };
+    let (w, h) = (bx[1] - bx[0], by[1] - by[0]);
+    let inside = p[0] >= bx[0] && p[0] <= bx[1] && p[1] >= by[0] && p[1] <= by[1];
+    if !(inside && w > 0.0 && h > 0.0) {
+        return None;
+    }
+    let dots_x = f64::from(area.width) * per_x;
+    let dots_y = f64::from(area.height) * per_y;
+    let dx = ((p[0] - bx[0]) * (dots_x - 1.0) / w).floor();
+    let dy = ((by[1] - p[1]) * (dots_y - 1.0) / h).floor();
+    let col = (dx / per_x) as u16;
+    let row = (dy / per_y) as u16;
+    Some((
+        area.x + col.min(area.width - 1),
+        area.y + row.min(area.height - 1),
+    ))
 }
 
 /// Where the body plan splits aft (left) from forward (right): amidships.
