@@ -631,7 +631,6 @@ fn run_action(app: &mut App, action: Action) -> Vec<Effect> {
         A::NextStation => select_station(app, (app.sel.station + 1).min(n.saturating_sub(1))),
         A::BodyPlan => toggle_view(app, CentreView::BodyPlan),
         A::Curvature => toggle_view(app, CentreView::Curvature),
-        A::Export => app.error("export: not available in this build"),
         A::Refit => refit(app),
         A::MoreSmoothing => change_smoothing(app, 10.0),
         A::LessSmoothing => change_smoothing(app, 0.1),

@@ -1,0 +1,299 @@
+//! The real binary in a pseudo-terminal (util-linux `script`): open a sample hull, edit, save,
+//! quit; the autosave and its recovery; the terminal restored after a panic.
+
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+use std::process::{Child, ChildStdin, Command, ExitStatus, Stdio};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use hullfit::hull::{load_hull, to_toml_string};
+use hullfit::tui::files::recovery_path;
+
+/// Switches to the alternate screen: the editor has set the terminal up.
+const ENTER_ALT: &[u8] = b"\x1b[?1049h";
+const LEAVE_ALT: &[u8] = b"\x1b[?1049l";
+
+fn have_script() -> bool {
+    Command::new("script")
+        .arg("--version")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+struct Session {
+    child: Child,
+    stdin: ChildStdin,
+    out: Arc<Mutex<Vec<u8>>>,
+}
+
+fn contains(hay: &[u8], needle: &[u8]) -> bool {
+    hay.windows(needle.len()).any(|w| w == needle)
+}
+
+impl Session {
+    /// `hullfit ARGS` in a 140×45 pseudo-terminal in `dir`, then `after` (shell commands run
+    /// in the same terminal once hullfit has exited).
+    fn start(dir: &Path, args: &str, env: &str, after: &str) -> Session {
+        let bin = env!("CARGO_BIN_EXE_hullfit");
+        let cmd = format!("stty rows 45 cols 140; {env} '{bin}' {args}; {after}");
+        let mut child = Command::new("script")
+            .args(["-qec", &cmd, "/dev/null"])
+            .current_dir(dir)
+            .env_remove("NO_COLOR")
+            .env("HOME", dir)
+            .env_remove("XDG_CONFIG_HOME")
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("script runs");
+        let stdin = child.stdin.take().expect("stdin");
+        let mut stdout = child.stdout.take().expect("stdout");
+        let out = Arc::new(Mutex::new(Vec::new()));
+        let sink = Arc::clone(&out);
+        std::thread::spawn(move || {
+            let mut buf = [0u8; 4096];
+            while let Ok(n) = stdout.read(&mut buf) {
+                if n == 0 {
+                    break;
+                }
+                sink.lock().expect("lock").extend_from_slice(&buf[..n]);
+            }
+        });
+        Session { child, stdin, out }
+    }
+
+    fn output(&self) -> Vec<u8> {
+        self.out.lock().expect("lock").clone()
+    }
+
+    /// Waits until the output shows `needle` (at most 20 s).
+    fn wait_for(&self, needle: &[u8]) {
+        let t0 = Instant::now();
+        while !contains(&self.output(), needle) {
+            assert!(
+                t0.elapsed() < Duration::from_secs(20),
+                "timed out waiting for {:?}; output so far:\n{}",
+                String::from_utf8_lossy(needle),
+                String::from_utf8_lossy(&self.output())
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
+    /// Types `keys` (raw bytes: `\r` is Enter, `\x1b` Esc) and gives the editor time to
+    /// handle them.
+    fn send(&mut self, keys: &str) {
+        for b in keys.bytes() {
+            self.stdin.write_all(&[b]).expect("write");
+            self.stdin.flush().expect("flush");
+            std::thread::sleep(Duration::from_millis(40));
+        }
+        std::thread::sleep(Duration::from_millis(300));
+    }
+
+    fn finish(mut self) -> (ExitStatus, String) {
+        let t0 = Instant::now();
+        loop {
+            if let Some(status) = self.child.try_wait().expect("wait") {
+                // Let the reader thread drain the rest.
+                std::thread::sleep(Duration::from_millis(200));
+                return (status, String::from_utf8_lossy(&self.output()).into_owned());
+            }
+            if t0.elapsed() > Duration::from_secs(30) {
+                let _ = self.child.kill();
+                panic!(
+                    "the editor did not exit; output:\n{}",
+                    String::from_utf8_lossy(&self.output())
+                );
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+}
+
+fn sample(dir: &Path) -> PathBuf {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("hulls/wigley.toml");
+    let dst = dir.join("wigley.toml");
+    std::fs::copy(src, &dst).expect("copy the sample");
+    dst
+}
+
+#[test]
+fn edit_an_offset_save_and_quit() {
+    if !have_script() {
+        eprintln!("skipped: util-linux `script` is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = sample(dir.path());
+    let before = load_hull(&file).expect("loads");
+    let mut s = Session::start(dir.path(), "wigley.toml", "", "");
+    s.wait_for(ENTER_ALT);
+    // ST10 (the middle station) is selected: point 2 (y = 1.8) becomes 1.9.
+    s.send("jj1.9\r");
+    s.send("w");
+    s.wait_for(b"saved");
+    s.send("q");
+    let (status, out) = s.finish();
+    assert!(status.success(), "exit {status:?}\n{out}");
+    assert!(
+        contains(out.as_bytes(), LEAVE_ALT),
+        "left the alternate screen"
+    );
+    let after = load_hull(&file).expect("the saved file loads");
+    assert_eq!(after.stations[10].points[2][0], 1.9);
+    assert_eq!(
+        after.stations[10].points[2][1],
+        before.stations[10].points[2][1]
+    );
+    for i in (0..21).filter(|&i| i != 10) {
+        assert_eq!(
+            after.stations[i], before.stations[i],
+            "station {i} unchanged"
+        );
+    }
+    let text = std::fs::read_to_string(&file).expect("reads");
+    assert!(
+        text.starts_with("# Wigley hull"),
+        "the file's comments are kept"
+    );
+    assert!(
+        !recovery_path(&file).exists(),
+        "no recovery file after a save"
+    );
+}
+
+#[test]
+fn quitting_asks_and_discarding_leaves_the_file_alone() {
+    if !have_script() {
+        eprintln!("skipped: util-linux `script` is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = sample(dir.path());
+    let original = std::fs::read(&file).expect("reads");
+    let mut s = Session::start(dir.path(), "wigley.toml", "", "");
+    s.wait_for(ENTER_ALT);
+    s.send("m");
+    // The autosave appears within its interval while there are unsaved changes.
+    let rec = recovery_path(&file);
+    let t0 = Instant::now();
+    while !rec.exists() {
+        assert!(
+            t0.elapsed() < Duration::from_secs(10),
+            "no autosave written"
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let saved =
+        hullfit::tui::recover::read_recovery(&std::fs::read_to_string(&rec).expect("reads"))
+            .expect("the autosave reads back");
+    assert_eq!(saved.stations[10].fit.smoothing, Some(1e-3));
+    s.send("q");
+    s.wait_for(b"Quit and lose them?");
+    s.send("n");
+    s.send("q");
+    s.send("y");
+    let (status, out) = s.finish();
+    assert!(status.success(), "exit {status:?}\n{out}");
+    assert_eq!(
+        std::fs::read(&file).expect("reads"),
+        original,
+        "file untouched"
+    );
+    assert!(!rec.exists(), "a clean quit removes the autosave");
+}
+
+#[test]
+fn autosaved_work_is_offered_at_the_next_start() {
+    if !have_script() {
+        eprintln!("skipped: util-linux `script` is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = sample(dir.path());
+    let mut work = load_hull(&file).expect("loads");
+    work.stations[4].points[3][0] += 0.125;
+    std::fs::write(recovery_path(&file), to_toml_string(&work)).expect("writes");
+    let mut s = Session::start(dir.path(), "wigley.toml", "", "");
+    s.wait_for(b"Recover it?");
+    s.send("y");
+    s.send(":wq\r");
+    let (status, out) = s.finish();
+    assert!(status.success(), "exit {status:?}\n{out}");
+    assert_eq!(load_hull(&file).expect("loads"), work);
+    assert!(!recovery_path(&file).exists());
+}
+
+#[test]
+fn the_terminal_is_restored_after_a_panic() {
+    if !have_script() {
+        eprintln!("skipped: util-linux `script` is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    sample(dir.path());
+    let s = Session::start(
+        dir.path(),
+        "wigley.toml",
+        "HULLFIT_TEST_PANIC=1",
+        "echo; echo STTY-BEGIN; stty -a; echo STTY-END",
+    );
+    let (_, out) = s.finish();
+    let after_panic = out
+        .split("STTY-BEGIN")
+        .nth(1)
+        .unwrap_or_else(|| panic!("no stty output:\n{out}"));
+    let words: Vec<&str> = after_panic.split_whitespace().collect();
+    for flag in ["icanon", "echo", "isig"] {
+        assert!(
+            words.contains(&flag) && !words.contains(&format!("-{flag}").as_str()),
+            "{flag} is back on after the panic:\n{after_panic}"
+        );
+    }
+    let before_stty = out.split("STTY-BEGIN").next().unwrap_or_default();
+    assert!(
+        contains(before_stty.as_bytes(), ENTER_ALT),
+        "the editor had started"
+    );
+    assert!(
+        contains(before_stty.as_bytes(), LEAVE_ALT),
+        "left the alternate screen"
+    );
+    assert!(
+        before_stty.contains("\x1b[?25h"),
+        "the cursor is shown again"
+    );
+    assert!(
+        before_stty.contains("test panic inside the event loop"),
+        "the panic message is printed:\n{out}"
+    );
+}
+
+#[test]
+fn a_bad_keys_file_is_reported_before_the_terminal_is_touched() {
+    if !have_script() {
+        eprintln!("skipped: util-linux `script` is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    sample(dir.path());
+    std::fs::write(dir.path().join("keys.toml"), "sav = \"S\"\n").expect("writes");
+    let s = Session::start(
+        dir.path(),
+        "wigley.toml --keys keys.toml",
+        "",
+        "echo EXIT=$?",
+    );
+    let (_, out) = s.finish();
+    assert!(out.contains("unknown action `sav`"), "{out}");
+    assert!(out.contains("EXIT=65"), "bad data: exit 65\n{out}");
+    assert!(
+        !contains(out.as_bytes(), ENTER_ALT),
+        "never entered the editor"
+    );
+}
