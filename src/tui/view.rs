@@ -328,10 +328,12 @@ fn draw_ticks(app: &App, frame: &mut Frame, areas: (Rect, Rect, Rect), bx: [f64;
     let buf = frame.buffer_mut();
     let mut last_end = 0u16;
     for v in plot::ticks(bx[0], bx[1], sx) {
-        let col = ((v - bx[0]) / (bx[1] - bx[0]) * f64::from(canvas.width)) as u16;
+        let Some((cx, _)) = canvas_cell(bx, by, canvas, app.look.marker, [v, by[0]]) else {
+            continue;
+        };
         let label = plot::tick_label(v, sx);
         let w = label.chars().count() as u16;
-        let x = (canvas.x + col).saturating_sub(w / 2).max(bottom.x);
+        let x = cx.saturating_sub(w / 2).max(bottom.x);
         if x + w > bottom.right() || (last_end > 0 && x <= last_end) {
             continue;
         }
@@ -340,7 +342,10 @@ fn draw_ticks(app: &App, frame: &mut Frame, areas: (Rect, Rect, Rect), bx: [f64;
     }
     let sy = plot::nice_step(by[1] - by[0], (canvas.height / 3).max(2) as usize);
     for v in plot::ticks(by[0], by[1], sy) {
-        let row = ((by[1] - v) / (by[1] - by[0]) * f64::from(canvas.height)) as u16;
+        let Some((_, cy)) = canvas_cell(bx, by, canvas, app.look.marker, [bx[0], v]) else {
+            continue;
+        };
+        let row = cy - canvas.y;
         if row >= left.height {
             continue;
         }
