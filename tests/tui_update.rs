@@ -624,6 +624,12 @@ fn stations_are_deleted_from_the_station_list() {
     keys(&mut a, "Tab d d");
     assert_eq!(a.hull.stations.len(), 20);
     assert_eq!(a.hull.stations[10].x, 55.0);
+    assert_eq!(
+        a.hull.station_name(10),
+        "ST11",
+        "the next station keeps its name"
+    );
+    assert_eq!(a.hull.station_name(9), "ST9");
     assert_eq!(a.fitted.stations.len(), 20);
     keys(&mut a, "u");
     assert_eq!(a.hull, wigley());

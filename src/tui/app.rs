@@ -1096,6 +1096,7 @@ fn delete(app: &mut App) {
         Pane::Stations => {
             app.edit(|hull, sel| {
                 let name = hull.station_name(i);
+                freeze_names(hull, i + 1);
                 hull.stations.remove(i);
                 sel.station = i.min(hull.stations.len().saturating_sub(1));
                 sel.control = 0;
@@ -1153,6 +1154,16 @@ fn points_for_new_station(hull: &Hull, x: f64) -> (Vec<Vec2>, Vec<usize>) {
     }
 }
 
+/// Gives the stations from `from` on their displayed names, so that inserting or removing a
+/// station before them does not rename them (default names follow the index).
+fn freeze_names(hull: &mut Hull, from: usize) {
+    for k in from..hull.stations.len() {
+        if hull.stations[k].name.is_none() {
+            hull.stations[k].name = Some(hull.station_name(k));
+        }
+    }
+}
+
 fn add_station(app: &mut App, x: f64) {
     let added = app.edit(|hull, sel| {
         if let Some(i) = hull.stations.iter().position(|s| s.x == x) {
@@ -1163,12 +1174,7 @@ fn add_station(app: &mut App, x: f64) {
         }
         let (points, knuckles) = points_for_new_station(hull, x);
         let at = hull.stations.partition_point(|s| s.x < x);
-        // Name the existing stations by their current display names so that they keep them.
-        for k in 0..hull.stations.len() {
-            if hull.stations[k].name.is_none() && k >= at {
-                hull.stations[k].name = Some(hull.station_name(k));
-            }
-        }
+        freeze_names(hull, at);
         let np = points.len();
         let mut st = Station::new(x, points);
         st.knuckles = knuckles;
