@@ -1,0 +1,263 @@
+//! The body plan as DXF (AutoCAD 2000, AC1015) with the fitted sections as exact splines.
+//!
+//! Coordinates: DXF X = transverse (forward stations at +y, aft stations mirrored to −y),
+//! DXF Y = height above the baseline, Z = 0; all in hull units, drawn 1:1, with `$INSUNITS`
+//! set from the hull's unit. Every piece of every fitted section is one SPLINE entity with the
+//! fit's degree, its knots in clamped form (converted exactly by knot insertion, which CAD
+//! programs expect) and its control points; nothing is approximated.
+//!
+//! Layers (ACI colour): `SECTIONS` (7), `WATERLINE` (5, the design waterline), `BASELINE` (3),
+//! `CENTRELINE` (1), `GRID` (8, waterlines and buttocks), `TEXT` (2, station names, grid
+//! labels, the title), and with the options `OFFSETS` (6, fit points as POINTs) and `CONTROL`
+//! (30, control polygons as LWPOLYLINEs).
+
+use std::path::Path;
+
+use ::dxf::entities::{Entity, EntityType, Line, LwPolyline, ModelPoint, Spline, Text};
+use ::dxf::enums::{AcadVersion, DrawingUnits, HorizontalTextJustification, Units as DxfUnits};
+use ::dxf::tables::Layer;
+use ::dxf::{Color, Drawing, LwPolylineVertex, Point};
+
+use crate::fitted::FittedHull;
+use crate::hull::{Hull, Units};
+use crate::spline::Vec2;
+
+use super::ExportError;
+use super::layout::{self, BodyPlanOptions, Plan, Rect, Side, union};
+use crate::fsutil::write_atomic;
+
+/// Layer names and ACI colours.
+const LAYERS: [(&str, u8); 8] = [
+    (SECTIONS, 7),
+    (WATERLINE, 5),
+    (BASELINE, 3),
+    (CENTRELINE, 1),
+    (GRID, 8),
+    (TEXT, 2),
+    (OFFSETS, 6),
+    (CONTROL, 30),
+];
+const SECTIONS: &str = "SECTIONS";
+const WATERLINE: &str = "WATERLINE";
+const BASELINE: &str = "BASELINE";
+const CENTRELINE: &str = "CENTRELINE";
+const GRID: &str = "GRID";
+const TEXT: &str = "TEXT";
+const OFFSETS: &str = "OFFSETS";
+const CONTROL: &str = "CONTROL";
+
+/// The body plan of `hull` as an ASCII DXF file (see the module documentation for the
+/// coordinates and layers). Stations whose fit failed are left out and named in the title
+/// text. `opts.px_per_metre` does not apply (a DXF is drawn 1:1).
+pub fn body_plan_dxf(
+    hull: &Hull,
+    fitted: &FittedHull,
+    opts: &BodyPlanOptions,
+) -> Result<Vec<u8>, ExportError> {
+    let plan = layout::plan(hull, fitted, opts)?;
+    let mut d = Drawing::new();
+    d.header.version = AcadVersion::R2000;
+    d.header.default_drawing_units = match hull.units {
+        Units::Metre => DxfUnits::Meters,
+        Units::Millimetre => DxfUnits::Millimeters,
+        Units::Foot => DxfUnits::Feet,
+    };
+    d.header.drawing_units = match hull.units {
+        Units::Foot => DrawingUnits::English,
+        _ => DrawingUnits::Metric,
+    };
+    for (name, colour) in LAYERS {
+        if (name == OFFSETS && !opts.points) || (name == CONTROL && !opts.control) {
+            continue;
+        }
+        d.add_layer(Layer {
+            name: name.to_string(),
+            color: Color::from_index(colour),
+            ..Layer::default()
+        });
+    }
+
+    for c in &plan.curves {
+        let sign = c.side.sign();
+        for piece in c.section.pieces() {
+            let clamped = piece.to_clamped();
+            let mut s = Spline {
+                degree_of_curve: clamped.degree() as i32,
+                knot_values: clamped.knots().to_vec(),
+                control_points: clamped
+                    .control()
+                    .iter()
+                    .map(|q| point([sign * q[0], q[1]]))
+                    .collect(),
+                ..Spline::default()
+            };
+            s.set_is_planar(true);
+            add(&mut d, SECTIONS, EntityType::Spline(s));
+            if opts.control {
+                let poly = LwPolyline {
+                    vertices: piece
+                        .control()
+                        .iter()
+                        .map(|q| LwPolylineVertex {
+                            x: sign * q[0],
+                            y: q[1],
+                            ..LwPolylineVertex::default()
+                        })
+                        .collect(),
+                    ..LwPolyline::default()
+                };
+                add(&mut d, CONTROL, EntityType::LwPolyline(poly));
+            }
+        }
+        if opts.points {
+            for &p in &hull.stations[c.station].points {
+                let pt = ModelPoint::new(point(c.map(p)));
+                add(&mut d, OFFSETS, EntityType::ModelPoint(pt));
+            }
+        }
+    }
+    if opts.points {
+        // Show points as a cross the size of a third of the text height (not a 1-pixel dot).
+        d.header.point_display_mode = 3;
+        d.header.point_display_size = plan.text_height / 3.0;
+    }
+
+    draw_datums(&mut d, hull, &plan);
+    let (lo, hi) = draw_texts(&mut d, hull, &plan);
+    d.header.minimum_drawing_extents = Point::new(lo[0], lo[1], 0.0);
+    d.header.maximum_drawing_extents = Point::new(hi[0], hi[1], 0.0);
+
+    let mut out = Vec::new();
+    d.save(&mut out)
+        .map_err(|e| ExportError::Dxf(e.to_string()))?;
+    Ok(out)
+}
+
+/// [`body_plan_dxf`] saved to `path` atomically.
+pub fn write_body_plan_dxf(
+    path: &Path,
+    hull: &Hull,
+    fitted: &FittedHull,
+    opts: &BodyPlanOptions,
+) -> Result<(), ExportError> {
+    let bytes = body_plan_dxf(hull, fitted, opts)?;
+    Ok(write_atomic(path, &bytes, false)?)
+}
+
+fn point(p: Vec2) -> Point {
+    Point::new(p[0], p[1], 0.0)
+}
+
+fn add(d: &mut Drawing, layer: &str, specific: EntityType) {
+    let mut e = Entity::new(specific);
+    e.common.layer = layer.to_string();
+    d.add_entity(e);
+}
+
+fn line(d: &mut Drawing, layer: &str, a: Vec2, b: Vec2) {
+    add(d, layer, EntityType::Line(Line::new(point(a), point(b))));
+}
+
+/// Grid, baseline, centreline and design waterline.
+fn draw_datums(d: &mut Drawing, hull: &Hull, plan: &Plan) {
+    let w = plan.grid_half_width();
+    let (bottom, top) = (plan.grid_bottom(), plan.grid_top());
+    for z in plan.waterlines() {
+        if z != 0.0 {
+            line(d, GRID, [-w, z], [w, z]);
+        }
+    }
+    for b in plan.buttocks() {
+        if b != 0.0 {
+            line(d, GRID, [b, bottom], [b, top]);
+        }
+    }
+    line(d, BASELINE, [-w, 0.0], [w, 0.0]);
+    line(d, CENTRELINE, [0.0, bottom], [0.0, top]);
+    if let Some(t) = hull.design.draft {
+        line(d, WATERLINE, [-w, t], [w, t]);
+    }
+}
+
+/// A TEXT entity at `at` (its baseline), starting, centred or ending there.
+fn text(d: &mut Drawing, at: Vec2, height: f64, value: String, align: HorizontalTextJustification) {
+    let mut t = Text {
+        location: point(at),
+        text_height: height,
+        value,
+        ..Text::default()
+    };
+    if align != HorizontalTextJustification::Left {
+        // With a justification other than Left, CAD places the text by the second point.
+        t.horizontal_text_justification = align;
+        t.second_alignment_point = point(at);
+    }
+    add(d, TEXT, EntityType::Text(t));
+}
+
+/// Station names (with leaders), grid labels and the title lines below the drawing. Returns
+/// the extents of everything drawn.
+fn draw_texts(d: &mut Drawing, hull: &Hull, plan: &Plan) -> Rect {
+    use HorizontalTextJustification::{Center, Left, Right};
+    let h = plan.text_height;
+    let w = plan.grid_half_width();
+    let u = hull.units;
+    let mut ext: Rect = ([-w, plan.grid_bottom()], [w, plan.grid_top()]);
+    ext = union(
+        ext,
+        ([-plan.half_width, plan.y_lo], [plan.half_width, plan.y_hi]),
+    );
+    for l in &plan.labels {
+        if l.leader {
+            line(d, TEXT, l.target, l.at);
+        }
+        let align = if l.side == Side::Aft { Right } else { Left };
+        text(d, l.at, h, l.text.clone(), align);
+    }
+    if let Some(r) = plan.labels_rect() {
+        ext = union(ext, r);
+    }
+    // The grid labels are centred on their line: a TEXT sits on its baseline, so lower it by
+    // half its height.
+    let gh = layout::GRID_TEXT * h;
+    for z in plan.waterlines() {
+        let (value, r, at) = plan.waterline_label(z, u);
+        text(d, [at[0], at[1] - 0.5 * gh], gh, value, Right);
+        ext = union(ext, r);
+    }
+    if let Some(t) = hull.design.draft {
+        let (value, r, at) = plan.dwl_label(t, u);
+        text(d, [at[0], at[1] - 0.5 * gh], gh, value, Left);
+        ext = union(ext, r);
+    }
+    let foot = plan.grid_bottom().min(plan.y_lo) - 0.4 * h - gh;
+    for b in plan.buttocks() {
+        text(
+            d,
+            [b, foot],
+            gh,
+            layout::grid_text(b.abs(), plan.grid_step, u),
+            Center,
+        );
+    }
+    let mut lines = layout::title_lines(hull, plan);
+    lines.push(format!(
+        "Drawn 1:1 in {u}: X transverse (aft stations mirrored to -y), Y height above baseline; grid {}",
+        layout::length_text(plan.grid_step, u)
+    ));
+    let mut y = foot - 1.5 * h;
+    let x = ext.0[0];
+    for (i, line) in lines.into_iter().enumerate() {
+        let size = if i == 0 { 1.5 * h } else { h };
+        y -= 1.6 * size;
+        ext = union(
+            ext,
+            (
+                [x, y - 0.3 * size],
+                [x + layout::text_width(&line, size), y],
+            ),
+        );
+        text(d, [x, y], size, line, Left);
+    }
+    ext
+}
