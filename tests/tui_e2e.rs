@@ -70,7 +70,8 @@ impl Session {
         self.out.lock().expect("lock").clone()
     }
 
-    /// Waits until the output shows `needle` (at most 20 s).
+    /// Waits until the output shows `needle` (at most 20 s). Only for escape sequences and
+    /// the like: the screen's text arrives in pieces, as ratatui redraws changed cells only.
     fn wait_for(&self, needle: &[u8]) {
         let t0 = Instant::now();
         while !contains(&self.output(), needle) {
@@ -93,6 +94,25 @@ impl Session {
             std::thread::sleep(Duration::from_millis(40));
         }
         std::thread::sleep(Duration::from_millis(300));
+    }
+
+    /// True while the editor (the pseudo-terminal's command) runs.
+    fn running(&mut self) -> bool {
+        self.child.try_wait().expect("wait").is_none()
+    }
+
+    /// Waits until `cond` holds (at most 20 s).
+    fn wait_until(&self, what: &str, cond: impl Fn() -> bool) {
+        let t0 = Instant::now();
+        while !cond() {
+            assert!(
+                t0.elapsed() < Duration::from_secs(20),
+                "timed out waiting for {what}; output so far:
+{}",
+                String::from_utf8_lossy(&self.output())
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
     }
 
     fn finish(mut self) -> (ExitStatus, String) {
@@ -136,7 +156,9 @@ fn edit_an_offset_save_and_quit() {
     // ST10 (the middle station) is selected: point 2 (y = 1.8) becomes 1.9.
     s.send("jj1.9\r");
     s.send("w");
-    s.wait_for(b"saved");
+    s.wait_until("the save", || {
+        load_hull(&file).is_ok_and(|h| h.stations[10].points[2][0] == 1.9)
+    });
     s.send("q");
     let (status, out) = s.finish();
     assert!(status.success(), "exit {status:?}\n{out}");
@@ -194,8 +216,9 @@ fn quitting_asks_and_discarding_leaves_the_file_alone() {
             .expect("the autosave reads back");
     assert_eq!(saved.stations[10].fit.smoothing, Some(1e-3));
     s.send("q");
-    s.wait_for(b"Quit and lose them?");
     s.send("n");
+    std::thread::sleep(Duration::from_millis(300));
+    assert!(s.running(), "q with unsaved changes asks first; n stays");
     s.send("q");
     s.send("y");
     let (status, out) = s.finish();
@@ -220,13 +243,45 @@ fn autosaved_work_is_offered_at_the_next_start() {
     work.stations[4].points[3][0] += 0.125;
     std::fs::write(recovery_path(&file), to_toml_string(&work)).expect("writes");
     let mut s = Session::start(dir.path(), "wigley.toml", "", "");
-    s.wait_for(b"Recover it?");
+    s.wait_for(ENTER_ALT);
     s.send("y");
     s.send(":wq\r");
     let (status, out) = s.finish();
     assert!(status.success(), "exit {status:?}\n{out}");
     assert_eq!(load_hull(&file).expect("loads"), work);
     assert!(!recovery_path(&file).exists());
+}
+
+#[test]
+fn export_the_body_plan_and_ask_before_overwriting() {
+    if !have_script() {
+        eprintln!("skipped: util-linux `script` is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    sample(dir.path());
+    let svg = dir.path().join("wigley.svg");
+    let mut s = Session::start(dir.path(), "wigley.toml", "", "");
+    s.wait_for(ENTER_ALT);
+    s.send("e1\r");
+    s.wait_until("the SVG", || svg.exists());
+    let first = std::fs::read_to_string(&svg).expect("the SVG is written");
+    assert!(first.contains("<svg"), "an SVG file");
+    std::fs::write(&svg, "mine").expect("writes");
+    // The second export asks first: n keeps the file.
+    s.send("e1\r");
+    s.send("n");
+    std::thread::sleep(Duration::from_millis(500));
+    let kept = std::fs::read_to_string(&svg).expect("reads");
+    assert_eq!(kept, "mine", "not overwritten without a yes");
+    s.send("e1\ry");
+    s.wait_until("the overwrite", || {
+        std::fs::read_to_string(&svg).is_ok_and(|t| t != "mine")
+    });
+    s.send("q");
+    let (status, out) = s.finish();
+    assert!(status.success(), "exit {status:?}\n{out}");
+    assert_eq!(std::fs::read_to_string(&svg).expect("reads"), first);
 }
 
 #[test]

@@ -638,3 +638,64 @@ fn stations_are_deleted_from_the_station_list() {
     keys(&mut a, "[");
     assert_eq!(a.sel.station, 12);
 }
+
+#[test]
+fn export_dialog_proposes_a_name_and_asks_before_overwriting() {
+    use hullfit::tui::app::ExportKind;
+    let mut a = app();
+    keys(&mut a, "e");
+    assert_eq!(a.mode, Mode::ExportMenu);
+    keys(&mut a, "7");
+    assert!(is_error(&a), "no such choice: {}", status(&a));
+    keys(&mut a, "1");
+    assert!(
+        matches!(&a.mode, Mode::Prompt { buffer, .. } if buffer == "wigley.svg"),
+        "{:?}",
+        a.mode
+    );
+    let effects = keys(&mut a, "Enter");
+    assert_eq!(
+        effects,
+        vec![Effect::Export {
+            kind: ExportKind::BodyPlanSvg,
+            path: "wigley.svg".into(),
+            force: false
+        }]
+    );
+    update(
+        &mut a,
+        Msg::ExportBlocked {
+            kind: ExportKind::BodyPlanSvg,
+            path: "wigley.svg".into(),
+        },
+    );
+    assert!(matches!(
+        a.mode,
+        Mode::Confirm(Confirm::ExportOverwrite { .. })
+    ));
+    assert!(keys(&mut a, "n").is_empty());
+    keys(&mut a, "e 2");
+    // Typing a different name.
+    for _ in 0.."wigley.dxf".len() {
+        keys(&mut a, "Backspace");
+    }
+    type_text(&mut a, "plans/lines.dxf");
+    let effects = keys(&mut a, "Enter");
+    assert_eq!(
+        effects,
+        vec![Effect::Export {
+            kind: ExportKind::BodyPlanDxf,
+            path: "plans/lines.dxf".into(),
+            force: false
+        }]
+    );
+    update(&mut a, Msg::ExportFailed("plans: no such directory".into()));
+    assert!(
+        is_error(&a) && status(&a).contains("no such directory"),
+        "{}",
+        status(&a)
+    );
+    keys(&mut a, "e Esc");
+    assert_eq!(a.mode, Mode::Table);
+    assert!(!a.dirty(), "exporting changes nothing");
+}

@@ -67,6 +67,36 @@ pub enum Cell {
     PointZ(usize, usize),
 }
 
+/// What the export dialog writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExportKind {
+    /// The body plan drawing as SVG.
+    BodyPlanSvg,
+    /// The body plan for CAD as DXF (exact splines).
+    BodyPlanDxf,
+}
+
+impl ExportKind {
+    /// Every kind, in the order of the dialog (key 1, 2, ...).
+    pub const ALL: &'static [ExportKind] = &[ExportKind::BodyPlanSvg, ExportKind::BodyPlanDxf];
+
+    /// What the dialog calls it.
+    pub fn label(self) -> &'static str {
+        match self {
+            ExportKind::BodyPlanSvg => "body plan SVG",
+            ExportKind::BodyPlanDxf => "body plan DXF",
+        }
+    }
+
+    /// The file extension of its default name.
+    pub fn extension(self) -> &'static str {
+        match self {
+            ExportKind::BodyPlanSvg => "svg",
+            ExportKind::BodyPlanDxf => "dxf",
+        }
+    }
+}
+
 /// What a one-line prompt asks for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PromptKind {
@@ -74,6 +104,8 @@ pub enum PromptKind {
     AddStation,
     /// A file name to save to.
     SaveAs,
+    /// The file to export to.
+    ExportPath(ExportKind),
 }
 
 /// A yes/no question.
@@ -90,6 +122,13 @@ pub enum Confirm {
     },
     /// Restore the autosaved work found beside the file?
     Recover(Box<Hull>),
+    /// Overwrite an existing file with an export?
+    ExportOverwrite {
+        /// What is exported.
+        kind: ExportKind,
+        /// The file.
+        path: PathBuf,
+    },
 }
 
 /// The input mode.
@@ -118,6 +157,8 @@ pub enum Mode {
     },
     /// A yes/no question.
     Confirm(Confirm),
+    /// The export dialog: which drawing or mesh to write.
+    ExportMenu,
 }
 
 impl Mode {
@@ -130,6 +171,7 @@ impl Mode {
             Mode::Command(_) => "COMMAND",
             Mode::Prompt { .. } => "PROMPT",
             Mode::Confirm(_) => "CONFIRM",
+            Mode::ExportMenu => "EXPORT",
         }
     }
 }
@@ -177,6 +219,22 @@ pub enum Msg {
     },
     /// The save failed.
     SaveFailed(String),
+    /// The event loop wrote an export.
+    Exported {
+        /// What was written.
+        kind: ExportKind,
+        /// The file.
+        path: PathBuf,
+    },
+    /// The export file exists: ask before overwriting it.
+    ExportBlocked {
+        /// What was to be written.
+        kind: ExportKind,
+        /// The file.
+        path: PathBuf,
+    },
+    /// The export failed.
+    ExportFailed(String),
 }
 
 /// Work for the event loop.
@@ -187,6 +245,15 @@ pub enum Effect {
         /// The file.
         path: PathBuf,
         /// Skip the overwrite checks.
+        force: bool,
+    },
+    /// Write an export; with `force` even over an existing file.
+    Export {
+        /// What to write.
+        kind: ExportKind,
+        /// The file.
+        path: PathBuf,
+        /// Overwrite without asking.
         force: bool,
     },
     /// Delete the autosave (recovery) file.
@@ -517,6 +584,18 @@ pub fn update(app: &mut App, msg: Msg) -> Vec<Effect> {
             app.error(format!("not saved: {message}"));
             Vec::new()
         }
+        Msg::Exported { kind, path } => {
+            app.info(format!("{} written to {}", kind.label(), path.display()));
+            Vec::new()
+        }
+        Msg::ExportBlocked { kind, path } => {
+            app.mode = Mode::Confirm(Confirm::ExportOverwrite { kind, path });
+            Vec::new()
+        }
+        Msg::ExportFailed(message) => {
+            app.error(format!("not exported: {message}"));
+            Vec::new()
+        }
     }
 }
 
@@ -535,6 +614,10 @@ fn on_key(app: &mut App, key: Key) -> Vec<Effect> {
         Mode::Command(buffer) => line_key(app, key, buffer, None),
         Mode::Prompt { kind, buffer } => line_key(app, key, buffer, Some(kind)),
         Mode::Confirm(question) => confirm_key(app, key, question),
+        Mode::ExportMenu => {
+            export_menu_key(app, key);
+            Vec::new()
+        }
     }
 }
 
@@ -631,6 +714,7 @@ fn run_action(app: &mut App, action: Action) -> Vec<Effect> {
         A::NextStation => select_station(app, (app.sel.station + 1).min(n.saturating_sub(1))),
         A::BodyPlan => toggle_view(app, CentreView::BodyPlan),
         A::Curvature => toggle_view(app, CentreView::Curvature),
+        A::Export => app.mode = Mode::ExportMenu,
         A::Refit => refit(app),
         A::MoreSmoothing => change_smoothing(app, 10.0),
         A::LessSmoothing => change_smoothing(app, 0.1),
@@ -942,6 +1026,18 @@ fn line_key(app: &mut App, key: Key, mut buffer: String, kind: Option<PromptKind
             }
             request_save(app, Some(PathBuf::from(buffer.trim())))
         }
+        Some(PromptKind::ExportPath(kind)) => {
+            let path = buffer.trim();
+            if path.is_empty() {
+                app.error("not exported: no file name given");
+                return Vec::new();
+            }
+            vec![Effect::Export {
+                kind,
+                path: PathBuf::from(path),
+                force: false,
+            }]
+        }
         Some(PromptKind::AddStation) => {
             match parse_value(&buffer) {
                 Ok(x) => add_station(app, x),
@@ -1013,10 +1109,54 @@ fn confirm_key(app: &mut App, key: Key, question: Confirm) -> Vec<Effect> {
             });
             Vec::new()
         }
+        (Confirm::ExportOverwrite { kind, path }, true) => vec![Effect::Export {
+            kind,
+            path,
+            force: true,
+        }],
+        (Confirm::ExportOverwrite { path, .. }, false) => {
+            app.info(format!("not exported: {} kept", path.display()));
+            Vec::new()
+        }
         (Confirm::Recover(_), false) => {
             app.info("autosaved work discarded");
             vec![Effect::DiscardRecovery]
         }
+    }
+}
+
+/// The default file for an export: the hull file's name with the kind's extension, beside
+/// it (`ships/wigley.toml` → `ships/wigley.svg`); `hull.svg` for a new hull.
+pub fn default_export_path(file: Option<&Path>, kind: ExportKind) -> PathBuf {
+    match file {
+        Some(f) => f.with_extension(kind.extension()),
+        None => PathBuf::from(format!("hull.{}", kind.extension())),
+    }
+}
+
+fn export_menu_key(app: &mut App, key: Key) {
+    if key.code == KeyCode::Esc {
+        app.mode = Mode::Table;
+        app.info("export cancelled");
+        return;
+    }
+    let chosen = key
+        .typed_char()
+        .and_then(|c| c.to_digit(10))
+        .and_then(|d| usize::try_from(d).ok()?.checked_sub(1))
+        .and_then(|i| ExportKind::ALL.get(i).copied());
+    match chosen {
+        Some(kind) => {
+            let path = default_export_path(app.file.as_deref(), kind);
+            app.mode = Mode::Prompt {
+                kind: PromptKind::ExportPath(kind),
+                buffer: path.display().to_string(),
+            };
+        }
+        None => app.error(format!(
+            "export: press 1 to {} (Esc cancels)",
+            ExportKind::ALL.len()
+        )),
     }
 }
 

@@ -14,11 +14,12 @@ use ratatui::crossterm::terminal::{
 };
 use ratatui::crossterm::{cursor, execute};
 
-use super::app::{App, Effect, Msg, update};
+use super::app::{App, Effect, ExportKind, Msg, update};
 use super::files::{DiskStamp, recovery_path};
 use super::keymap::Keymap;
 use super::recover::read_recovery;
 use super::{TuiError, TuiOptions, view};
+use crate::export::{self, BodyPlanOptions};
 use crate::fsutil::write_atomic;
 use crate::hull::{self, Hull};
 
@@ -184,6 +185,7 @@ pub fn perform(app: &mut App, effects: Vec<Effect>) {
     while let Some(effect) = queue.pop_front() {
         let msg = match effect {
             Effect::Save { path, force } => save(app, &path, force),
+            Effect::Export { kind, path, force } => export(app, kind, &path, force),
             Effect::DiscardRecovery | Effect::Quit => {
                 if let Some(f) = &app.file {
                     let _ = std::fs::remove_file(recovery_path(f));
@@ -237,6 +239,28 @@ fn save(app: &App, path: &Path, force: bool) -> Msg {
         text,
         stamp,
         problem,
+    }
+}
+
+/// Writes an export, unless (without `force`) the file exists.
+fn export(app: &App, kind: ExportKind, path: &Path, force: bool) -> Msg {
+    if !force && path.exists() {
+        return Msg::ExportBlocked {
+            kind,
+            path: path.to_path_buf(),
+        };
+    }
+    let opts = BodyPlanOptions::default();
+    let result = match kind {
+        ExportKind::BodyPlanSvg => export::write_body_plan_svg(path, &app.hull, &app.fitted, &opts),
+        ExportKind::BodyPlanDxf => export::write_body_plan_dxf(path, &app.hull, &app.fitted, &opts),
+    };
+    match result {
+        Ok(()) => Msg::Exported {
+            kind,
+            path: path.to_path_buf(),
+        },
+        Err(e) => Msg::ExportFailed(e.to_string()),
     }
 }
 

@@ -11,7 +11,9 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::canvas::{Canvas, Context, Line as CanvasLine, Points, Rectangle};
 use ratatui::widgets::{Block, Borders, Cell as TableCell, Clear, Paragraph, Row, Table, Wrap};
 
-use super::app::{App, Cell, CentreView, Confirm, Mode, Pane, PromptKind, StatusKind, file_label};
+use super::app::{
+    App, Cell, CentreView, Confirm, ExportKind, Mode, Pane, PromptKind, StatusKind, file_label,
+};
 use super::keymap::Action;
 use super::plot;
 use crate::spline::Vec2;
@@ -63,6 +65,9 @@ pub fn view(app: &App, frame: &mut Frame) {
     draw_status(app, frame, status);
     if let Mode::Confirm(q) = &app.mode {
         draw_confirm(app, frame, main, q);
+    }
+    if app.mode == Mode::ExportMenu {
+        draw_export_menu(app, frame, main);
     }
     if let Some(scroll) = app.help {
         draw_help(app, frame, main, scroll);
@@ -843,12 +848,20 @@ fn draw_status(app: &App, frame: &mut Frame, area: Rect) {
             let q = match kind {
                 PromptKind::AddStation => format!("x of the new station ({units}): "),
                 PromptKind::SaveAs => "save as: ".to_string(),
+                PromptKind::ExportPath(k) => format!("write the {} to: ", k.label()),
             };
             spans.push(Span::styled(q, look.header()));
             spans.push(Span::raw(buffer.clone()));
             spans.push(Span::styled("▏", look.cursor()));
         }
         Mode::Confirm(q) => spans.push(Span::styled(confirm_text(q), look.header())),
+        Mode::ExportMenu => spans.push(Span::styled(
+            format!(
+                "export: 1 to {} chooses, Esc cancels",
+                ExportKind::ALL.len()
+            ),
+            look.header(),
+        )),
         Mode::Table | Mode::Control => {
             if let Some(s) = &app.status {
                 let style = match s.kind {
@@ -887,6 +900,9 @@ fn confirm_text(q: &Confirm) -> String {
         Confirm::Overwrite { path, .. } => {
             format!("{} exists. Overwrite it? (y/n)", path.display())
         }
+        Confirm::ExportOverwrite { path, .. } => {
+            format!("{} exists. Overwrite it? (y/n)", path.display())
+        }
         Confirm::Recover(h) => format!(
             "Unsaved work from an earlier session was found ({} stations). Recover it? (y/n)",
             h.stations.len()
@@ -903,6 +919,33 @@ fn popup(area: Rect, width: u16, height: u16) -> Rect {
         width: w,
         height: h,
     }
+}
+
+fn draw_export_menu(app: &App, frame: &mut Frame, area: Rect) {
+    let mut lines: Vec<Line> = ExportKind::ALL
+        .iter()
+        .enumerate()
+        .map(|(i, k)| {
+            let default = super::app::default_export_path(app.file.as_deref(), *k);
+            Line::from(vec![
+                Span::styled(format!(" {} ", i + 1), app.look.cursor()),
+                Span::raw(format!(" {:<14}", k.label())),
+                Span::styled(default.display().to_string(), app.look.dim()),
+            ])
+        })
+        .collect();
+    lines.push(Line::from(""));
+    lines.push(Line::from(Span::styled(
+        "the file name is asked next; Esc cancels",
+        app.look.dim(),
+    )));
+    let r = popup(area, 56, lines.len() as u16 + 2);
+    frame.render_widget(Clear, r);
+    let b = Block::default()
+        .borders(Borders::ALL)
+        .title(" Export ")
+        .border_style(app.look.focus());
+    frame.render_widget(Paragraph::new(lines).block(b), r);
 }
 
 fn draw_confirm(app: &App, frame: &mut Frame, area: Rect, q: &Confirm) {
