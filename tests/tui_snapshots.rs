@@ -77,6 +77,13 @@ fn control_point_mode() {
 }
 
 #[test]
+fn export_dialog() {
+    let mut app = wigley_app();
+    keys(&mut app, "e");
+    snap("export", &app);
+}
+
+#[test]
 fn quit_with_unsaved_changes() {
     let mut app = wigley_app();
     keys(&mut app, "m q");
