@@ -699,3 +699,21 @@ fn export_dialog_proposes_a_name_and_asks_before_overwriting() {
     assert_eq!(a.mode, Mode::Table);
     assert!(!a.dirty(), "exporting changes nothing");
 }
+
+#[test]
+fn pasted_rows_from_a_spreadsheet_fill_the_table() {
+    let mut a = app();
+    // "1.0<Tab>0.7<newline>1.9<Tab>1.3<newline>" as a terminal delivers a paste in raw mode.
+    for c in "1.0\t0.7\n1.9\t1.3\n".chars() {
+        let key = match c {
+            '\t' => hullfit::tui::keymap::parse_key("Tab"),
+            '\n' => hullfit::tui::keymap::parse_key("Ctrl-j"),
+            c => Some(hullfit::tui::Key::char(c)),
+        }
+        .expect("key");
+        update(&mut a, Msg::Key(key));
+    }
+    assert_eq!(a.hull.stations[10].points[0], [1.0, 0.7]);
+    assert_eq!(a.hull.stations[10].points[1], [1.9, 1.3]);
+    assert_eq!((a.sel.point, a.sel.point_col), (2, 0));
+}

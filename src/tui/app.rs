@@ -875,6 +875,13 @@ fn parse_value(text: &str) -> Result<f64, String> {
 }
 
 fn edit_key(app: &mut App, key: Key, cell: Cell, mut buffer: String) {
+    // A newline in pasted text arrives as Ctrl-J in raw mode: treat it as Enter, so that a
+    // column (or tab-separated rows) copied from a spreadsheet can be pasted.
+    let key = if key.ctrl && key.code == KeyCode::Char('j') {
+        Key::plain(KeyCode::Enter)
+    } else {
+        key
+    };
     match key.code {
         KeyCode::Esc => {
             app.mode = Mode::Table;
