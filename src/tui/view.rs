@@ -235,17 +235,22 @@ fn draw_points(app: &App, frame: &mut Frame, area: Rect) {
         return;
     };
     let i = app.sel.station;
-    let hand = if st.control.is_some() {
-        " hand-set"
-    } else {
-        ""
-    };
-    let title = format!(
-        " {} points ({}){hand} ",
+    let hand = if st.control.is_some() { " hand" } else { "" };
+    // The selected point's distance from the curve, for fairing point by point.
+    let error = app
+        .fitted
+        .stations
+        .get(i)
+        .and_then(|s| s.result.as_ref().ok())
+        .and_then(|f| f.errors.get(app.sel.point))
+        .map(|e| Span::styled(format!("err {e:.1e} "), app.look.dim()));
+    let mut title = vec![Span::raw(format!(
+        " {} ({}){hand} ",
         app.hull.station_name(i),
         st.points.len()
-    );
-    let b = block(app, title, focused);
+    ))];
+    title.extend(error);
+    let b = block(app, Line::from(title), focused);
     let inner = b.inner(area);
     frame.render_widget(b, area);
     if st.points.is_empty() {
