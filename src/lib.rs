@@ -13,6 +13,8 @@ pub mod export;
 pub mod fitted;
 pub mod fsutil;
 pub mod hull;
+pub mod hydro;
+pub mod loft;
 pub mod shapes;
 pub mod spline;
 pub mod tui;
