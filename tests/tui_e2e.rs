@@ -263,18 +263,18 @@ fn export_the_body_plan_and_ask_before_overwriting() {
     let svg = dir.path().join("wigley.svg");
     let mut s = Session::start(dir.path(), "wigley.toml", "", "");
     s.wait_for(ENTER_ALT);
-    s.send("e1\r");
+    s.send("e3\r");
     s.wait_until("the SVG", || svg.exists());
     let first = std::fs::read_to_string(&svg).expect("the SVG is written");
     assert!(first.contains("<svg"), "an SVG file");
     std::fs::write(&svg, "mine").expect("writes");
     // The second export asks first: n keeps the file.
-    s.send("e1\r");
+    s.send("e3\r");
     s.send("n");
     std::thread::sleep(Duration::from_millis(500));
     let kept = std::fs::read_to_string(&svg).expect("reads");
     assert_eq!(kept, "mine", "not overwritten without a yes");
-    s.send("e1\ry");
+    s.send("e3\ry");
     s.wait_until("the overwrite", || {
         std::fs::read_to_string(&svg).is_ok_and(|t| t != "mine")
     });
@@ -282,6 +282,42 @@ fn export_the_body_plan_and_ask_before_overwriting() {
     let (status, out) = s.finish();
     assert!(status.success(), "exit {status:?}\n{out}");
     assert_eq!(std::fs::read_to_string(&svg).expect("reads"), first);
+}
+
+#[test]
+fn export_the_mesh() {
+    if !have_script() {
+        eprintln!("skipped: util-linux `script` is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    sample(dir.path());
+    let stl = dir.path().join("wigley.stl");
+    let obj = dir.path().join("wigley.obj");
+    let mut s = Session::start(dir.path(), "wigley.toml", "", "");
+    s.wait_for(ENTER_ALT);
+    s.send("e1\r");
+    s.wait_until("the STL", || obj_or_stl_done(&stl));
+    s.send("e2\r");
+    s.wait_until("the OBJ", || obj_or_stl_done(&obj));
+    s.send("q");
+    let (status, out) = s.finish();
+    assert!(status.success(), "exit {status:?}\n{out}");
+    // Binary STL: 80-byte header, a u32 count, 50 bytes per triangle.
+    let bytes = std::fs::read(&stl).expect("reads");
+    let n = u32::from_le_bytes(bytes[80..84].try_into().expect("4 bytes")) as usize;
+    assert!(
+        n > 0 && bytes.len() == 84 + 50 * n,
+        "{} bytes for {n} triangles",
+        bytes.len()
+    );
+    let text = std::fs::read_to_string(&obj).expect("reads");
+    assert!(text.lines().any(|l| l.starts_with("v ")) && text.lines().any(|l| l.starts_with("f ")));
+}
+
+/// True once the file exists and has stopped growing (written atomically, so once there).
+fn obj_or_stl_done(path: &Path) -> bool {
+    std::fs::metadata(path).is_ok_and(|m| m.len() > 84)
 }
 
 #[test]

@@ -645,9 +645,9 @@ fn export_dialog_proposes_a_name_and_asks_before_overwriting() {
     let mut a = app();
     keys(&mut a, "e");
     assert_eq!(a.mode, Mode::ExportMenu);
-    keys(&mut a, "7");
+    keys(&mut a, "9");
     assert!(is_error(&a), "no such choice: {}", status(&a));
-    keys(&mut a, "1");
+    keys(&mut a, "3");
     assert!(
         matches!(&a.mode, Mode::Prompt { buffer, .. } if buffer == "wigley.svg"),
         "{:?}",
@@ -674,7 +674,7 @@ fn export_dialog_proposes_a_name_and_asks_before_overwriting() {
         Mode::Confirm(Confirm::ExportOverwrite { .. })
     ));
     assert!(keys(&mut a, "n").is_empty());
-    keys(&mut a, "e 2");
+    keys(&mut a, "e 4");
     // Typing a different name.
     for _ in 0.."wigley.dxf".len() {
         keys(&mut a, "Backspace");
@@ -695,7 +695,13 @@ fn export_dialog_proposes_a_name_and_asks_before_overwriting() {
         "{}",
         status(&a)
     );
-    keys(&mut a, "e Esc");
+    keys(&mut a, "e 1");
+    assert!(
+        matches!(&a.mode, Mode::Prompt { buffer, .. } if buffer == "wigley.stl"),
+        "{:?}",
+        a.mode
+    );
+    keys(&mut a, "Esc e Esc");
     assert_eq!(a.mode, Mode::Table);
     assert!(!a.dirty(), "exporting changes nothing");
 }
@@ -716,4 +722,52 @@ fn pasted_rows_from_a_spreadsheet_fill_the_table() {
     assert_eq!(a.hull.stations[10].points[0], [1.0, 0.7]);
     assert_eq!(a.hull.stations[10].points[1], [1.9, 1.3]);
     assert_eq!((a.sel.point, a.sel.point_col), (2, 0));
+}
+
+#[test]
+fn hydrostatics_follow_every_edit() {
+    use tui_support::{B, L, T};
+    let mut a = app();
+    let h0 = a
+        .hydro
+        .clone()
+        .expect("a design draft")
+        .expect("hydrostatics");
+    let exact = 4.0 * L * B * T / 9.0;
+    assert!(
+        (h0.volume - exact).abs() < 1e-3 * exact,
+        "volume {} vs the Wigley hull's 4LBT/9 = {exact}",
+        h0.volume
+    );
+    keys(&mut a, "j j j j j");
+    type_text(&mut a, "4");
+    keys(&mut a, "Enter");
+    let h1 = a.hydro.clone().expect("draft").expect("hydrostatics");
+    let fresh =
+        hullfit::hydro::hydrostatics(&a.hull, &hullfit::fitted::FittedHull::new(&a.hull), T)
+            .expect("hydrostatics");
+    assert_eq!(
+        h1, fresh,
+        "the panel shows the hydrostatics of the edited hull"
+    );
+    assert!(
+        h1.volume > h0.volume,
+        "a wider section: {} vs {}",
+        h1.volume,
+        h0.volume
+    );
+    keys(&mut a, "u");
+    assert_eq!(a.hydro, Some(Ok(h0)), "undo restores them");
+    // A station that cannot be fitted: the panel says why.
+    keys(&mut a, "Tab a");
+    type_text(&mut a, "200");
+    keys(&mut a, "Enter");
+    assert_eq!(a.pane, Pane::Points, "on the new station's points");
+    keys(&mut a, "d d d d d d d d d d d d d d d d d d d d");
+    assert_eq!(a.hull.stations[21].points.len(), 1);
+    assert!(
+        matches!(&a.hydro, Some(Err(e)) if e.contains("could not be fitted")),
+        "{:?}",
+        a.hydro
+    );
 }

@@ -13,6 +13,7 @@ use super::keymap::{Action, Context, Key, Keymap, Lookup};
 use super::theme::Look;
 use crate::fitted::FittedHull;
 use crate::hull::{Hull, Station};
+use crate::hydro::{Hydrostatics, hydrostatics};
 use crate::spline::Vec2;
 use crate::spline::fit::ControlPoints;
 use crate::spline::fit::bbox_diagonal;
@@ -70,6 +71,10 @@ pub enum Cell {
 /// What the export dialog writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ExportKind {
+    /// The lofted, closed hull mesh as binary STL.
+    MeshStl,
+    /// The lofted, closed hull mesh as Wavefront OBJ.
+    MeshObj,
     /// The body plan drawing as SVG.
     BodyPlanSvg,
     /// The body plan for CAD as DXF (exact splines).
@@ -78,11 +83,18 @@ pub enum ExportKind {
 
 impl ExportKind {
     /// Every kind, in the order of the dialog (key 1, 2, ...).
-    pub const ALL: &'static [ExportKind] = &[ExportKind::BodyPlanSvg, ExportKind::BodyPlanDxf];
+    pub const ALL: &'static [ExportKind] = &[
+        ExportKind::MeshStl,
+        ExportKind::MeshObj,
+        ExportKind::BodyPlanSvg,
+        ExportKind::BodyPlanDxf,
+    ];
 
     /// What the dialog calls it.
     pub fn label(self) -> &'static str {
         match self {
+            ExportKind::MeshStl => "mesh STL",
+            ExportKind::MeshObj => "mesh OBJ",
             ExportKind::BodyPlanSvg => "body plan SVG",
             ExportKind::BodyPlanDxf => "body plan DXF",
         }
@@ -91,6 +103,8 @@ impl ExportKind {
     /// The file extension of its default name.
     pub fn extension(self) -> &'static str {
         match self {
+            ExportKind::MeshStl => "stl",
+            ExportKind::MeshObj => "obj",
             ExportKind::BodyPlanSvg => "svg",
             ExportKind::BodyPlanDxf => "dxf",
         }
@@ -276,6 +290,9 @@ pub struct App {
     pub hull: Hull,
     /// Its fits, kept in step with `hull` after every edit.
     pub fitted: FittedHull,
+    /// Hydrostatics at the design draft, kept in step with the fits (None without a design
+    /// draft; the error when they cannot be computed, e.g. a station that does not fit).
+    pub hydro: Option<Result<Hydrostatics, String>>,
     /// The file it came from / is saved to.
     pub file: Option<PathBuf>,
     /// The file's text as last read or written (its comments are kept at save).
@@ -316,6 +333,7 @@ impl App {
     /// An editor on `hull`, as read from `file` (None: a new hull), on the middle station.
     pub fn new(hull: Hull, file: Option<PathBuf>, keymap: Keymap) -> App {
         let fitted = FittedHull::new(&hull);
+        let hydro = design_hydrostatics(&hull, &fitted);
         // Start amidships, where the section is most telling.
         let sel = Selection {
             station: hull.stations.len() / 2,
@@ -324,6 +342,7 @@ impl App {
         App {
             hull,
             fitted,
+            hydro,
             file,
             original_text: None,
             disk: None,
@@ -468,6 +487,7 @@ impl App {
                 self.sel = sel;
                 let old = &self.undo.last().expect("just pushed").hull;
                 sync_fits(&mut self.fitted, old, &self.hull);
+                self.hydro = design_hydrostatics(&self.hull, &self.fitted);
                 self.clamp_selection();
                 let note = self.fit_note();
                 self.info(format!("{message}{note}"));
@@ -511,6 +531,7 @@ impl App {
             revision: self.revision,
         };
         sync_fits(&mut self.fitted, &current.hull, &self.hull);
+        self.hydro = design_hydrostatics(&self.hull, &self.fitted);
         to.push(current);
         self.sel = snap.sel;
         self.revision = snap.revision;
@@ -523,6 +544,12 @@ impl App {
         let what = if from_undo { "undone" } else { "redone" };
         self.info(format!("{what} ({left} more)"));
     }
+}
+
+/// The hydrostatics at the hull's design draft, if it has one.
+fn design_hydrostatics(hull: &Hull, fitted: &FittedHull) -> Option<Result<Hydrostatics, String>> {
+    let draft = hull.design.draft?;
+    Some(hydrostatics(hull, fitted, draft).map_err(|e| e.to_string()))
 }
 
 /// Refits the stations that differ between `old` and `new` (everything when the station

@@ -258,7 +258,7 @@ actions! {
     NextStation, "next_station", Global, ["]", "PgDn"], "next station";
     BodyPlan, "body_plan", Global, ["b"], "toggle the body plan (all sections)";
     Curvature, "curvature", Global, ["v"], "toggle the curvature plot of the station";
-    Export, "export", Global, ["e"], "export: body plan SVG or DXF";
+    Export, "export", Global, ["e"], "export: mesh (STL, OBJ), body plan (SVG, DXF)";
     Refit, "refit", Global, ["r"], "refit from the offsets (drops hand-set control points)";
     MoreSmoothing, "more_smoothing", Global, ["m"], "smoothing x10 for the station";
     LessSmoothing, "less_smoothing", Global, ["M"], "smoothing /10 for the station";

@@ -22,6 +22,7 @@ use super::{TuiError, TuiOptions, view};
 use crate::export::{self, BodyPlanOptions};
 use crate::fsutil::write_atomic;
 use crate::hull::{self, Hull};
+use crate::loft::{self, LoftOptions, MeshFormat};
 
 /// Autosave at most this often while there are unsaved changes.
 pub const AUTOSAVE_INTERVAL: Duration = Duration::from_secs(2);
@@ -252,16 +253,40 @@ fn export(app: &App, kind: ExportKind, path: &Path, force: bool) -> Msg {
     }
     let opts = BodyPlanOptions::default();
     let result = match kind {
-        ExportKind::BodyPlanSvg => export::write_body_plan_svg(path, &app.hull, &app.fitted, &opts),
-        ExportKind::BodyPlanDxf => export::write_body_plan_dxf(path, &app.hull, &app.fitted, &opts),
+        ExportKind::MeshStl => write_closed_mesh(app, path, MeshFormat::StlBinary),
+        ExportKind::MeshObj => write_closed_mesh(app, path, MeshFormat::Obj),
+        ExportKind::BodyPlanSvg => export::write_body_plan_svg(path, &app.hull, &app.fitted, &opts)
+            .map_err(|e| e.to_string()),
+        ExportKind::BodyPlanDxf => export::write_body_plan_dxf(path, &app.hull, &app.fitted, &opts)
+            .map_err(|e| e.to_string()),
     };
     match result {
         Ok(()) => Msg::Exported {
             kind,
             path: path.to_path_buf(),
         },
-        Err(e) => Msg::ExportFailed(e.to_string()),
+        Err(e) => Msg::ExportFailed(e),
     }
+}
+
+/// The closed hull mesh of the default loft (as `hullfit export --mesh`), written atomically.
+fn write_closed_mesh(app: &App, path: &Path, format: MeshFormat) -> Result<(), String> {
+    let origin = app
+        .file
+        .as_ref()
+        .map_or_else(|| "the hull".to_string(), |f| f.display().to_string());
+    app.hull
+        .ready_for_loft(&origin)
+        .map_err(|e| e.to_string())?;
+    // As `hullfit export`: a mesh with a station missing would be a different hull.
+    if let Some((i, e)) = app.fitted.failures().next() {
+        return Err(format!(
+            "station {} does not fit ({e}); fix it first",
+            app.hull.station_name(i)
+        ));
+    }
+    let loft = loft::loft(&app.fitted, &LoftOptions::default()).map_err(|e| e.to_string())?;
+    loft::write_mesh(path, &loft.closed_mesh(), &app.hull.name, format).map_err(|e| e.to_string())
 }
 
 /// The recovery file writer: at most every [`AUTOSAVE_INTERVAL`] while the hull has unsaved

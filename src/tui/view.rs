@@ -16,6 +16,8 @@ use super::app::{
 };
 use super::keymap::Action;
 use super::plot;
+use crate::hull::Units;
+use crate::hydro::Hydrostatics;
 use crate::spline::Vec2;
 use crate::spline::fit::bbox_diagonal;
 
@@ -51,16 +53,22 @@ pub fn view(app: &App, frame: &mut Frame) {
         .areas(main);
         draw_offsets(app, frame, left);
         draw_centre(app, frame, centre);
-        draw_fit_table(app, frame, right);
+        let [table, hydro] =
+            Layout::vertical([Constraint::Min(6), Constraint::Length(7)]).areas(right);
+        draw_fit_table(app, frame, table);
+        draw_hydro(app, frame, hydro);
     } else {
         let [left, centre] =
             Layout::horizontal([Constraint::Length(28), Constraint::Min(20)]).areas(main);
-        let panel_rows = (main.height / 3).clamp(5, 9);
+        let panel_rows = (main.height / 3).clamp(5, 9) + 2;
         let [plot_area, panel] =
             Layout::vertical([Constraint::Min(6), Constraint::Length(panel_rows)]).areas(centre);
         draw_offsets(app, frame, left);
         draw_centre(app, frame, plot_area);
-        draw_fit_table(app, frame, panel);
+        let [table, hydro] =
+            Layout::vertical([Constraint::Min(3), Constraint::Length(2)]).areas(panel);
+        draw_fit_table(app, frame, table);
+        draw_hydro_lines(app, frame, hydro);
     }
     draw_status(app, frame, status);
     if let Mode::Confirm(q) = &app.mode {
@@ -810,6 +818,106 @@ fn draw_fit_table(app: &App, frame: &mut Frame, area: Rect) {
     )
     .header(header);
     frame.render_widget(table, inner);
+}
+
+/// Hydrostatics at the design draft as (label, value, unit) rows.
+fn hydro_rows(app: &App, h: &Hydrostatics) -> Vec<(&'static str, String, String)> {
+    let u = app.hull.units.as_str();
+    let dec = decimals(app);
+    let len = |v: f64| format!("{v:.dec$}");
+    // ρ·V is tonnes only for a hull in metres (the contract reports no other).
+    let displacement = if app.hull.units == Units::Metre {
+        (sig(h.displacement, 6), "t".to_string())
+    } else {
+        ("—".to_string(), String::new())
+    };
+    vec![
+        ("volume", sig(h.volume, 6), format!("{u}³")),
+        ("displ.", displacement.0, displacement.1),
+        ("LCB", len(h.lcb), u.to_string()),
+        ("KB", len(h.vcb), u.to_string()),
+        ("WPA", sig(h.wpa, 6), format!("{u}²")),
+        ("LCF", len(h.lcf), u.to_string()),
+        ("BMt", len(h.bmt), u.to_string()),
+        ("BMl", sig(h.bml, 5), u.to_string()),
+    ]
+}
+
+fn coefficients(h: &Hydrostatics) -> String {
+    format!(
+        "Cb {:.4}  Cm {:.4}  Cp {:.4}  Cwp {:.4}",
+        h.cb, h.cm, h.cp, h.cwp
+    )
+}
+
+/// The hydrostatics panel (wide layout).
+fn draw_hydro(app: &App, frame: &mut Frame, area: Rect) {
+    let dec = decimals(app);
+    let units = app.hull.units.as_str();
+    let title = match app.hull.design.draft {
+        Some(t) => format!(" Hydrostatics at T = {t:.dec$} {units} "),
+        None => " Hydrostatics ".to_string(),
+    };
+    let b = block(app, title, false);
+    let inner = b.inner(area);
+    frame.render_widget(b, area);
+    let lines = match &app.hydro {
+        None => vec![Line::from(Span::styled(
+            "No design draft: set draft in [design].",
+            app.look.dim(),
+        ))],
+        Some(Err(e)) => vec![Line::from(Span::styled(e.clone(), app.look.error()))],
+        Some(Ok(h)) => {
+            let rows = hydro_rows(app, h);
+            let mut lines: Vec<Line> = rows
+                .chunks(2)
+                .map(|pair| {
+                    let cell = |(label, value, unit): &(&str, String, String)| {
+                        vec![
+                            Span::styled(format!("{label:<6}"), app.look.dim()),
+                            Span::raw(format!("{value:>9} ")),
+                            Span::styled(format!("{unit:<3}"), app.look.dim()),
+                        ]
+                    };
+                    let mut spans = cell(&pair[0]);
+                    if let Some(second) = pair.get(1) {
+                        spans.push(Span::raw("  "));
+                        spans.extend(cell(second));
+                    }
+                    Line::from(spans)
+                })
+                .collect();
+            lines.push(Line::from(coefficients(h)));
+            lines
+        }
+    };
+    frame.render_widget(Paragraph::new(lines).wrap(Wrap { trim: true }), inner);
+}
+
+/// Two lines of hydrostatics under the fit table (narrow layout).
+fn draw_hydro_lines(app: &App, frame: &mut Frame, area: Rect) {
+    let lines = match &app.hydro {
+        None => vec![Line::from(Span::styled(
+            "no design draft: no hydrostatics",
+            app.look.dim(),
+        ))],
+        Some(Err(e)) => vec![Line::from(Span::styled(e.clone(), app.look.error()))],
+        Some(Ok(h)) => {
+            let dec = decimals(app);
+            let u = app.hull.units.as_str();
+            vec![
+                Line::from(format!(
+                    "T {:.dec$}  V {} {u}³  LCB {:.dec$}  KB {:.dec$}",
+                    h.draft,
+                    sig(h.volume, 6),
+                    h.lcb,
+                    h.vcb
+                )),
+                Line::from(coefficients(h)),
+            ]
+        }
+    };
+    frame.render_widget(Paragraph::new(lines).wrap(Wrap { trim: true }), area);
 }
 
 fn right<'a>(text: String) -> TableCell<'a> {
