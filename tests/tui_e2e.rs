@@ -285,6 +285,39 @@ fn export_the_body_plan_and_ask_before_overwriting() {
 }
 
 #[test]
+fn a_file_changed_on_disk_is_not_overwritten_without_asking() {
+    if !have_script() {
+        eprintln!("skipped: util-linux `script` is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = sample(dir.path());
+    let mut s = Session::start(dir.path(), "wigley.toml", "", "");
+    s.wait_for(ENTER_ALT);
+    s.send("m");
+    // Someone else edits the file meanwhile.
+    let theirs = std::fs::read_to_string(&file)
+        .expect("reads")
+        .replace("Wigley hull\"", "Theirs\"");
+    std::fs::write(&file, &theirs).expect("writes");
+    s.send("w");
+    s.send("n");
+    std::thread::sleep(Duration::from_millis(300));
+    assert_eq!(
+        std::fs::read_to_string(&file).expect("reads"),
+        theirs,
+        "kept after n"
+    );
+    s.send("wy");
+    s.wait_until("the save", || {
+        load_hull(&file).is_ok_and(|h| h.stations[10].fit.smoothing == Some(1e-3))
+    });
+    s.send("q");
+    let (status, out) = s.finish();
+    assert!(status.success(), "exit {status:?}\n{out}");
+}
+
+#[test]
 fn export_the_mesh() {
     if !have_script() {
         eprintln!("skipped: util-linux `script` is not installed");
