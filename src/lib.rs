@@ -17,3 +17,4 @@ pub mod hydro;
 pub mod loft;
 pub mod shapes;
 pub mod spline;
+pub mod tui;
