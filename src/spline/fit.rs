@@ -875,8 +875,9 @@ fn fit_run(
                 .filter(|f| f.max_error() <= reference_error);
             let area_ref = reference.as_ref().map(|f| f.curve.area());
             let interpolant = reference.filter(|_| reference_count == points);
-            let area_allowance = area_ref
-                .map(|a| AREA_TOLERANCE_SHARE * settings.tolerance * (a.abs() + 1e-3 * diag * diag));
+            let area_allowance = area_ref.map(|a| {
+                AREA_TOLERANCE_SHARE * settings.tolerance * (a.abs() + 1e-3 * diag * diag)
+            });
             let passes = |f: &PieceFit| {
                 f.sound
                     && f.max_error() <= target
