@@ -421,3 +421,84 @@ fn a_bad_keys_file_is_reported_before_the_terminal_is_touched() {
         "never entered the editor"
     );
 }
+
+#[test]
+fn a_killed_editor_leaves_a_recovery_file_that_the_next_start_restores() {
+    let have_pkill = Command::new("pkill")
+        .arg("--version")
+        .stdout(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !have_script() || !have_pkill {
+        eprintln!("skipped: util-linux `script` or procps `pkill` is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = sample(dir.path());
+    let original = std::fs::read(&file).expect("reads");
+    let mut s = Session::start(dir.path(), &format!("'{}'", file.display()), "", "");
+    s.wait_for(ENTER_ALT);
+    s.send("jj1.9\r");
+    // The autosave runs (at most every 2 s) while there are unsaved changes.
+    s.wait_until("the recovery file", || recovery_path(&file).exists());
+    // A crash: SIGKILL to the editor (and the pseudo-terminal around it), no clean-up.
+    let killed = Command::new("pkill")
+        .args(["-KILL", "-f", dir.path().to_str().expect("utf-8 path")])
+        .status()
+        .expect("pkill runs");
+    assert!(killed.success(), "pkill found the editor");
+    let (status, _) = s.finish();
+    assert!(!status.success(), "the editor was killed: {status:?}");
+    assert_eq!(
+        std::fs::read(&file).expect("reads"),
+        original,
+        "the file is untouched"
+    );
+    assert!(
+        recovery_path(&file).exists(),
+        "the recovery file survives the crash"
+    );
+
+    // The next start offers the recovered work; take it and save.
+    let mut s = Session::start(dir.path(), "wigley.toml", "", "");
+    s.wait_for(ENTER_ALT);
+    s.send("y");
+    s.send(":wq\r");
+    let (status, out) = s.finish();
+    assert!(status.success(), "exit {status:?}\n{out}");
+    assert_eq!(
+        load_hull(&file).expect("loads").stations[10].points[2][0],
+        1.9
+    );
+    assert!(
+        !recovery_path(&file).exists(),
+        "recovered and saved: no recovery file"
+    );
+}
+
+#[test]
+fn a_failed_save_keeps_the_edits() {
+    if !have_script() {
+        eprintln!("skipped: util-linux `script` is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = sample(dir.path());
+    let original = std::fs::read(&file).expect("reads");
+    let mut s = Session::start(dir.path(), "wigley.toml", "", "");
+    s.wait_for(ENTER_ALT);
+    s.send("jj1.9\r");
+    // Save as into a folder that does not exist: the save fails (whoever runs the test,
+    // root included), and nothing is written anywhere.
+    s.send(":w gone/wigley.toml\r");
+    assert!(!dir.path().join("gone").exists());
+    assert_eq!(std::fs::read(&file).expect("reads"), original);
+    // The edit is still there: saving to the hull's own file now writes it.
+    s.send("w");
+    s.wait_until("the save", || {
+        load_hull(&file).is_ok_and(|h| h.stations[10].points[2][0] == 1.9)
+    });
+    s.send("q");
+    let (status, out) = s.finish();
+    assert!(status.success(), "exit {status:?}\n{out}");
+}
