@@ -15,6 +15,11 @@
 //!
 //! (h/12 · [−1, 8, 5] for equal widths), again exact for quadratics. Two stations give the
 //! trapezoidal rule.
+//!
+//! Where the two widths of a pair (or of the end correction) differ by more than a factor of
+//! [`MAX_WIDTH_RATIO`], the parabola's weights turn large and negative: a section growing
+//! could then shrink the volume. Such intervals are integrated by the trapezoidal rule
+//! instead, whose weights are never negative.
 
 /// Why weights cannot be formed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -35,6 +40,21 @@ pub enum IntegrateError {
         /// The value before it.
         previous: f64,
     },
+}
+
+/// The largest ratio of neighbouring widths that Simpson's pairs accept: beyond 2 the outer
+/// weight of the parabola is negative, and a property test finds hulls whose volume then
+/// falls as the draft rises. (Half-station tables, widths ½ and 1, stay within it.)
+pub const MAX_WIDTH_RATIO: f64 = 2.0;
+
+fn trapezoid(w: &mut [f64], xs: &[f64], k: usize) {
+    let h = xs[k + 1] - xs[k];
+    w[k] += 0.5 * h;
+    w[k + 1] += 0.5 * h;
+}
+
+fn lopsided(h0: f64, h1: f64) -> bool {
+    h0.max(h1) > MAX_WIDTH_RATIO * h0.min(h1)
 }
 
 /// Weights w_k with ∫ f dx ≈ Σ w_k f(x_k) over [x_0, x_last], by the rule in the module
@@ -72,6 +92,11 @@ pub fn simpson_weights(xs: &[f64]) -> Result<Vec<f64>, IntegrateError> {
     for p in 0..pairs {
         let k = 2 * p;
         let (h0, h1) = (xs[k + 1] - xs[k], xs[k + 2] - xs[k + 1]);
+        if lopsided(h0, h1) {
+            trapezoid(&mut w, xs, k);
+            trapezoid(&mut w, xs, k + 1);
+            continue;
+        }
         let s = h0 + h1;
         w[k] += s / 6.0 * (2.0 - h1 / h0);
         w[k + 1] += s * s * s / (6.0 * h0 * h1);
@@ -80,6 +105,10 @@ pub fn simpson_weights(xs: &[f64]) -> Result<Vec<f64>, IntegrateError> {
     if intervals % 2 == 1 {
         let k = n - 3;
         let (h0, h1) = (xs[k + 1] - xs[k], xs[k + 2] - xs[k + 1]);
+        if lopsided(h0, h1) {
+            trapezoid(&mut w, xs, k + 1);
+            return Ok(w);
+        }
         w[k] += -h1 * h1 * h1 / (6.0 * h0 * (h0 + h1));
         w[k + 1] += h1 * (h1 + 3.0 * h0) / (6.0 * h0);
         w[k + 2] += h1 * (2.0 * h1 + 3.0 * h0) / (6.0 * (h0 + h1));
@@ -148,7 +177,8 @@ mod tests {
 
     #[test]
     fn odd_interval_count_and_irregular_spacing_are_exact_for_quadratics() {
-        let xs = [0.0, 0.7, 2.0, 2.4, 4.1, 5.0, 7.5, 8.0];
+        // Irregular, but no two neighbouring widths more than MAX_WIDTH_RATIO apart.
+        let xs = [0.0, 0.7, 2.0, 2.9, 4.1, 5.0, 6.6, 8.0];
         let c = [0.3, 1.1, -0.45, 0.0];
         let (got, want) = (integrate(&xs, poly(c)), exact(c, 0.0, 8.0));
         assert!((got - want).abs() < 1e-12 * want.abs(), "{got} vs {want}");
@@ -174,6 +204,28 @@ mod tests {
         let (got, want) = (integrate(&xs, poly(c)), exact(c, 0.0, 3.0));
         let rel = (got - want).abs() / want;
         assert!(rel > 1e-3 && rel < 0.2, "{got} vs {want}");
+    }
+
+    #[test]
+    fn lopsided_pairs_fall_back_to_trapezoids_with_no_negative_weight() {
+        for xs in [
+            vec![0.0, 18.98, 19.48],
+            vec![0.0, 0.1, 10.0, 10.5],
+            vec![0.0, 5.0, 10.0, 10.2],
+            vec![0.0, 1.0, 5.5],
+        ] {
+            let w = simpson_weights(&xs).unwrap();
+            // No station's value may count against the integral.
+            assert!(
+                w.iter().all(|&v| v >= -1e-12 * xs[xs.len() - 1]),
+                "{xs:?}: {w:?}"
+            );
+            let total: f64 = w.iter().sum();
+            assert!((total - xs[xs.len() - 1]).abs() < 1e-12, "∫1 = {total}");
+            let linear = dot(&w, &xs.iter().map(|x| 2.0 * x + 1.0).collect::<Vec<_>>());
+            let want = xs[xs.len() - 1].powi(2) + xs[xs.len() - 1];
+            assert!((linear - want).abs() < 1e-9, "{linear} vs {want}");
+        }
     }
 
     #[test]

@@ -324,13 +324,28 @@ const MAX_BULGE: f64 = 0.25;
 /// loops, often at a weakly held end of an unclamped curve.
 const MAX_ARC_PER_CHORD: f64 = 1.2;
 
-/// True when the curve stays near the points' polyline between every pair of consecutive
-/// points (at their parameters u), as a fair curve through them does: half-way between them
-/// it is within [`MAX_BULGE`] of the chord, its length there is within [`MAX_ARC_PER_CHORD`]
-/// of the chord's, and it moves forward along the chord all the way (no hooks).
-fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
-    for (w, uw) in q.windows(2).zip(u.windows(2)) {
-        let (a, b) = (w[0], w[1]);
+/// True when the curve is fair between the points' parameters u, as a curve through or near
+/// them should be:
+/// - half-way between consecutive points it is within [`MAX_BULGE`] of its chord there, its
+///   length is within [`MAX_ARC_PER_CHORD`] of the chord's, and it moves forward along the
+///   chord all the way (no loops, no hooks);
+/// - it stays inside the points' bounding box, give or take `slack` (no ringing past a flat
+///   bottom or a wall side: an interpolant with uniform knots rings where the curvature
+///   jumps, at a bilge's tangent points, and would dip below the baseline or widen the beam);
+/// - it turns back and forth no more often than the points' polyline does, counting only
+///   bends that stand out by more than `slack` (no wiggles between sparse points).
+///
+/// It uses the curve's own chords, C(u_j) to C(u_j+1): a least-squares curve passes near the
+/// points, not through them, and the chord of two close points can point anywhere within
+/// their errors.
+fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64], slack: f64) -> bool {
+    // Signed bends along the curve, each as the sagitta κ·h²/8 it makes over the chord h of
+    // its interval: a bend smaller than the slack is noise, not a wiggle.
+    let mut bends = Vec::with_capacity(4 * u.len());
+    let mut b = curve.point(u[0]);
+    for uw in u.windows(2) {
+        let a = b;
+        b = curve.point(uw[1]);
         let d = [b[0] - a[0], b[1] - a[1]];
         let len2 = d[0] * d[0] + d[1] * d[1];
         if len2 == 0.0 {
@@ -349,15 +364,64 @@ fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64]) -> bool {
         let sign = if uw[1] >= uw[0] { 1.0 } else { -1.0 };
         let mut forward = true;
         let arc = super::gauss::integrate(4, lo, hi, |t| {
-            let [_, d1, _] = curve.derivs(t);
+            let [_, d1, d2] = curve.derivs(t);
             forward &= sign * (d1[0] * d[0] + d1[1] * d[1]) > 0.0;
-            (d1[0] * d1[0] + d1[1] * d1[1]).sqrt()
+            let speed2 = d1[0] * d1[0] + d1[1] * d1[1];
+            let speed = speed2.sqrt();
+            if speed > 0.0 {
+                let curvature = (d1[0] * d2[1] - d1[1] * d2[0]) / (speed2 * speed);
+                bends.push(curvature * len2 / 8.0);
+            }
+            speed
         });
         if !forward || arc * arc > MAX_ARC_PER_CHORD * MAX_ARC_PER_CHORD * len2 {
             return false;
         }
     }
-    true
+    let (lo, hi) = curve.bounding_box();
+    let (mut plo, mut phi) = (q[0], q[0]);
+    for p in q {
+        for k in 0..2 {
+            plo[k] = plo[k].min(p[k]);
+            phi[k] = phi[k].max(p[k]);
+        }
+    }
+    if !(0..2).all(|k| lo[k] >= plo[k] - slack && hi[k] <= phi[k] + slack) {
+        return false;
+    }
+    // The polyline's bends: the turn at a point times the shorter neighbouring chord / 8.
+    let point_bends = q.windows(3).map(|w| {
+        let d1 = [w[1][0] - w[0][0], w[1][1] - w[0][1]];
+        let d2 = [w[2][0] - w[1][0], w[2][1] - w[1][1]];
+        let turn = (d1[0] * d2[1] - d1[1] * d2[0]).atan2(d1[0] * d2[0] + d1[1] * d2[1]);
+        turn * d1[0].hypot(d1[1]).min(d2[0].hypot(d2[1])) / 8.0
+    });
+    bend_reversals(bends, slack) <= bend_reversals(point_bends, slack)
+}
+
+/// How often a sequence of signed bends changes direction, bends within ±`slack` ignored.
+fn bend_reversals(bends: impl IntoIterator<Item = f64>, slack: f64) -> usize {
+    let mut last = 0.0f64;
+    let mut reversals = 0;
+    for b in bends {
+        if b.abs() <= slack {
+            continue;
+        }
+        if last != 0.0 && b.signum() != last.signum() {
+            reversals += 1;
+        }
+        last = b;
+    }
+    reversals
+}
+
+/// Overshoots and wiggles smaller than this fraction of the points' bounding-box diagonal
+/// are too small to matter (0.5 mm on a 1 m section), whatever tolerance the fit has.
+const FAIRNESS_SLACK_RELATIVE: f64 = 5e-4;
+
+/// How far a curve may pass the points' bounding box, and how small a bend counts as none.
+fn overshoot_slack(q: &[Vec2]) -> f64 {
+    FAIRNESS_SLACK_RELATIVE * bbox_diagonal(q)
 }
 
 /// The first least-squares curve of a fit: with the settings' parameterization, moved towards
@@ -391,7 +455,7 @@ fn first_fit(
         }
         match solve_curve(q, &u, degree, knots, count, settings.smoothing) {
             Ok(curve) => {
-                let sound = stays_near(&curve, q, &u);
+                let sound = stays_near(&curve, q, &u, overshoot_slack(q));
                 if sound || w >= 1.0 {
                     return Ok((curve, u, w, sound));
                 }
@@ -678,7 +742,7 @@ fn start_fit(
     let knots = knot_vector(settings.knots, count, degree);
     if let Some(u) = warm {
         if let Ok(curve) = solve_curve(q, u, degree, &knots, count, settings.smoothing) {
-            if stays_near(&curve, q, u) {
+            if stays_near(&curve, q, u, overshoot_slack(q)) {
                 let (params, sq_errors) = project_all(&curve, q, u, Some(REPARAM_NEWTON_STEPS));
                 return Ok(PieceFit {
                     curve,
@@ -762,7 +826,7 @@ fn refine(
         let new: f64 = sq_errors.iter().sum();
         // Compare RMS values (square roots of the sums).
         let improvement = 1.0 - (new / old).sqrt();
-        if new < old && stays_near(&curve, q, &params) {
+        if new < old && stays_near(&curve, q, &params, overshoot_slack(q)) {
             fit.curve = curve;
             fit.fitted_at = next;
             fit.params = params;
@@ -870,9 +934,10 @@ fn fit_run(
             } else {
                 0.1 * target
             };
+            // An interpolant that rings or loops is no reference for the area.
             let reference = start_fit(q, degree, reference_count, &interpolating, None)
                 .ok()
-                .filter(|f| f.max_error() <= reference_error);
+                .filter(|f| f.sound && f.max_error() <= reference_error);
             let area_ref = reference.as_ref().map(|f| f.curve.area());
             let interpolant = reference.filter(|_| reference_count == points);
             let area_allowance = area_ref.map(|a| {
