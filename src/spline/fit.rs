@@ -378,16 +378,26 @@ fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64], slack: f64) -> bool {
             return false;
         }
     }
-    let (lo, hi) = curve.bounding_box();
     let (mut plo, mut phi) = (q[0], q[0]);
     for p in q {
         for k in 0..2 {
-            plo[k] = plo[k].min(p[k]);
-            phi[k] = phi[k].max(p[k]);
+            plo[k] = plo[k].min(p[k] - slack);
+            phi[k] = phi[k].max(p[k] + slack);
         }
     }
-    if !(0..2).all(|k| lo[k] >= plo[k] - slack && hi[k] <= phi[k] + slack) {
-        return false;
+    let inside = |c: &Vec2| (0..2).all(|k| c[k] >= plo[k] && c[k] <= phi[k]);
+    // A segment whose Bézier points are inside is inside (convex hull property); only the
+    // others need the exact extremes of the curve.
+    let p = curve.degree();
+    let all_inside = curve
+        .segments()
+        .iter()
+        .all(|s| s.bezier[..=p].iter().all(inside));
+    if !all_inside {
+        let (lo, hi) = curve.bounding_box();
+        if !(inside(&lo) && inside(&hi)) {
+            return false;
+        }
     }
     // The polyline's bends: the turn at a point times the shorter neighbouring chord / 8.
     let point_bends = q.windows(3).map(|w| {
@@ -740,20 +750,22 @@ fn start_fit(
     warm: Option<&[f64]>,
 ) -> Result<PieceFit, FitError> {
     let knots = knot_vector(settings.knots, count, degree);
+    // Warm parameters come from a fit near this one: they are kept even where the curve is
+    // not sound (refinement may mend it), which spares the whole chain of blends for every
+    // count of the search.
     if let Some(u) = warm {
         if let Ok(curve) = solve_curve(q, u, degree, &knots, count, settings.smoothing) {
-            if stays_near(&curve, q, u, overshoot_slack(q)) {
-                let (params, sq_errors) = project_all(&curve, q, u, Some(REPARAM_NEWTON_STEPS));
-                return Ok(PieceFit {
-                    curve,
-                    fitted_at: u.to_vec(),
-                    params,
-                    sq_errors,
-                    iterations: 0,
-                    blend: 0.0,
-                    sound: true,
-                });
-            }
+            let sound = stays_near(&curve, q, u, overshoot_slack(q));
+            let (params, sq_errors) = project_all(&curve, q, u, Some(REPARAM_NEWTON_STEPS));
+            return Ok(PieceFit {
+                curve,
+                fitted_at: u.to_vec(),
+                params,
+                sq_errors,
+                iterations: 0,
+                blend: 0.0,
+                sound,
+            });
         }
     }
     let (curve, u0, blend, sound) = first_fit(q, settings, &knots, degree, count)?;
@@ -856,6 +868,11 @@ fn finish(fit: &mut PieceFit, q: &[Vec2]) {
 /// A candidate that fails only because it has not converged yet would otherwise cost a
 /// needless extra control point.
 const SEARCH_MIN_IMPROVEMENT: f64 = 0.05;
+
+/// At most this many reparameterization steps per candidate of the search; the chosen one
+/// gets the rest. Sections whose curvature jumps (a bilge's tangent points) keep improving
+/// slowly for many steps, and every count would otherwise pay for all of them.
+const SEARCH_MAX_STEPS: usize = 4;
 
 /// The share of `tolerance` that the automatic count allows the section area to differ from
 /// the interpolating curve's: the volume integrates these errors along the hull, and 0.01 %
@@ -961,7 +978,7 @@ fn fit_run(
                     q,
                     settings,
                     diag,
-                    full,
+                    full.min(SEARCH_MAX_STEPS),
                     SEARCH_MIN_IMPROVEMENT,
                     Some(&passes),
                 )?;
