@@ -3,7 +3,7 @@
 //! version). Every file hullfit writes goes through [`write_atomic`].
 
 use std::fs::{self, File, OpenOptions};
-use std::io::{self, Write as _};
+use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
 /// A failed atomic write: which file, what step, and the operating system's reason.
@@ -32,6 +32,16 @@ impl WriteError {
 /// keeping the previous version as `path.bak` when `keep_backup`. A failure leaves `path`
 /// untouched. A symbolic link is followed, so the file it points to is replaced.
 pub fn write_atomic(path: &Path, bytes: &[u8], keep_backup: bool) -> Result<(), WriteError> {
+    write_atomic_with(path, keep_backup, |w| w.write_all(bytes))
+}
+
+/// [`write_atomic`] for contents produced by `write` into a buffered writer on the temporary
+/// file, so that a large file (a mesh) need not be held in memory whole.
+pub fn write_atomic_with(
+    path: &Path,
+    keep_backup: bool,
+    write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> Result<(), WriteError> {
     let target = match fs::symlink_metadata(path) {
         Ok(meta) if meta.file_type().is_symlink() => {
             fs::canonicalize(path).map_err(|e| WriteError::new(path, "follow the link", e))?
@@ -48,13 +58,17 @@ pub fn write_atomic(path: &Path, bytes: &[u8], keep_backup: bool) -> Result<(), 
     };
     let previous = fs::metadata(&target).ok().filter(|m| m.is_file());
 
-    let (tmp, mut file) = create_temp(&dir, file_name)
+    let (tmp, file) = create_temp(&dir, file_name)
         .map_err(|e| WriteError::new(path, "create a temporary file next to it", e))?;
-    let written = file
-        .write_all(bytes)
-        .and_then(|()| file.sync_all())
+    let mut buffered = io::BufWriter::with_capacity(1 << 16, file);
+    let written = write(&mut buffered)
+        .and_then(|()| {
+            buffered
+                .into_inner()
+                .map_err(io::IntoInnerError::into_error)
+        })
+        .and_then(|file| file.sync_all())
         .map_err(|e| WriteError::new(&tmp, "write the temporary file", e));
-    drop(file);
     let result = written
         .and_then(|()| {
             let Some(meta) = &previous else { return Ok(()) };

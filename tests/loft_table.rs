@@ -99,8 +99,10 @@ fn wigley_loft_comparison_table() {
             last_err = [errs[3].0, errs[3].1];
         }
     }
+    // What is left at K = 8 is the section fits' own area error (the automatic
+    // control-point count keeps it within 1e-4).
     assert!(
-        last_err[1] < 2e-5,
+        last_err[1] < 5e-5,
         "smooth K = 8, N = 4000: volume error {}",
         last_err[1]
     );

@@ -1,7 +1,7 @@
 //! STL output, binary and ASCII. Facet normals are the unit right-hand normals of the
 //! triangles (zeros for a zero-area triangle).
 
-use std::fmt::Write as _;
+use std::io::{self, Write};
 
 use super::Mesh;
 
@@ -24,21 +24,20 @@ fn clean_name(name: &str) -> String {
     }
 }
 
-/// Appends binary STL to `w`: an 80-byte header naming the hull, the triangle count, then
+/// Writes binary STL to `w`: an 80-byte header naming the hull, the triangle count, then
 /// per triangle the normal and three vertices as little-endian f32 and a zero attribute
 /// word. STL counts triangles in a u32; a larger mesh is written with its first u32::MAX
 /// triangles, which no loft reaches ([`super::MAX_VERTICES`]).
-pub fn write_binary(w: &mut Vec<u8>, mesh: &Mesh, name: &str) {
+pub fn write_binary(w: &mut impl Write, mesh: &Mesh, name: &str) -> io::Result<()> {
     let mut header = [b' '; 80];
     let text = format!("hullfit mesh: {}", clean_name(name));
     // "solid" at the start would make some readers take the file for ASCII.
     let bytes = text.as_bytes();
     let n = bytes.len().min(80);
     header[..n].copy_from_slice(&bytes[..n]);
-    w.extend_from_slice(&header);
+    w.write_all(&header)?;
     let count = u32::try_from(mesh.triangles.len()).unwrap_or(u32::MAX);
-    w.reserve(50 * count as usize);
-    w.extend_from_slice(&count.to_le_bytes());
+    w.write_all(&count.to_le_bytes())?;
     let mut rec = [0u8; 50];
     for (i, t) in mesh.triangles.iter().enumerate().take(count as usize) {
         let normal = mesh.normal(i);
@@ -52,26 +51,25 @@ pub fn write_binary(w: &mut Vec<u8>, mesh: &Mesh, name: &str) {
         for (k, &v) in t.iter().enumerate() {
             put(k + 1, mesh.vertices[v as usize]);
         }
-        w.extend_from_slice(&rec);
+        w.write_all(&rec)?;
     }
+    Ok(())
 }
 
-/// Appends ASCII STL to `out`: `solid <name>` … `endsolid <name>`, coordinates in full f64
+/// Writes ASCII STL to `w`: `solid <name>` … `endsolid <name>`, coordinates in full f64
 /// precision (shortest round trip).
-pub fn write_ascii(out: &mut Vec<u8>, mesh: &Mesh, name: &str) {
+pub fn write_ascii(w: &mut impl Write, mesh: &Mesh, name: &str) -> io::Result<()> {
     let name = clean_name(name).replace(' ', "_");
-    let mut w = String::with_capacity(250 * mesh.triangles.len() + 64);
-    let _ = writeln!(w, "solid {name}");
+    writeln!(w, "solid {name}")?;
     for (i, t) in mesh.triangles.iter().enumerate() {
         let n = mesh.normal(i);
-        let _ = writeln!(w, "  facet normal {:e} {:e} {:e}", n[0], n[1], n[2]);
-        w.push_str("    outer loop\n");
+        writeln!(w, "  facet normal {:e} {:e} {:e}", n[0], n[1], n[2])?;
+        w.write_all(b"    outer loop\n")?;
         for &v in t {
             let p = mesh.vertices[v as usize];
-            let _ = writeln!(w, "      vertex {:e} {:e} {:e}", p[0], p[1], p[2]);
+            writeln!(w, "      vertex {:e} {:e} {:e}", p[0], p[1], p[2])?;
         }
-        w.push_str("    endloop\n  endfacet\n");
+        w.write_all(b"    endloop\n  endfacet\n")?;
     }
-    let _ = writeln!(w, "endsolid {name}");
-    out.extend_from_slice(w.as_bytes());
+    writeln!(w, "endsolid {name}")
 }

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use super::Mesh;
-use crate::fsutil::{WriteError, write_atomic};
+use crate::fsutil::{WriteError, write_atomic_with};
 
 /// A mesh file format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -35,22 +35,33 @@ impl MeshFormat {
 /// The file contents of `mesh` in `format`; `name` (the hull's name) goes into the header.
 pub fn encode(mesh: &Mesh, name: &str, format: MeshFormat) -> Vec<u8> {
     let mut out = Vec::new();
-    match format {
-        MeshFormat::StlBinary => super::stl::write_binary(&mut out, mesh, name),
-        MeshFormat::StlAscii => super::stl::write_ascii(&mut out, mesh, name),
-        MeshFormat::Obj => super::obj::write(&mut out, mesh, name),
-    }
+    write_to(&mut out, mesh, name, format).expect("writing to memory does not fail");
     out
 }
 
-/// Writes `mesh` to `path` in `format`, atomically.
+/// Writes `mesh` in `format` to `w`.
+fn write_to(
+    w: &mut impl std::io::Write,
+    mesh: &Mesh,
+    name: &str,
+    format: MeshFormat,
+) -> std::io::Result<()> {
+    match format {
+        MeshFormat::StlBinary => super::stl::write_binary(w, mesh, name),
+        MeshFormat::StlAscii => super::stl::write_ascii(w, mesh, name),
+        MeshFormat::Obj => super::obj::write(w, mesh, name),
+    }
+}
+
+/// Writes `mesh` to `path` in `format`, atomically, streaming (a large mesh is never held in
+/// memory as a whole file).
 pub fn write_mesh(
     path: &Path,
     mesh: &Mesh,
     name: &str,
     format: MeshFormat,
 ) -> Result<(), WriteError> {
-    write_atomic(path, &encode(mesh, name, format), false)
+    write_atomic_with(path, false, |mut w| write_to(&mut w, mesh, name, format))
 }
 
 #[cfg(test)]
