@@ -1,5 +1,6 @@
 //! The corpus of malformed inputs in `tests/bad/`: each file's exit code and message, pinned
-//! in a snapshot. TOML files go through `hullfit fit`, CSV files through `hullfit import`.
+//! in a snapshot. TOML files go through `hullfit fit` (or the verb a first line
+//! `# verb: VERB` names), CSV files through `hullfit import`.
 //! A few files are valid on purpose (a byte-order mark, CRLF, decimal commas): their
 //! snapshots show what they became.
 
@@ -34,7 +35,13 @@ fn every_bad_input_has_a_pinned_message() {
         let rel = format!("tests/bad/{name}");
         let report = match path.extension().and_then(|e| e.to_str()) {
             Some("toml") => {
-                let (code, stdout, stderr) = run(&["fit", &rel]);
+                let text = std::fs::read_to_string(&path).unwrap_or_default();
+                let verb = text
+                    .lines()
+                    .next()
+                    .and_then(|l| l.strip_prefix("# verb: "))
+                    .unwrap_or("fit");
+                let (code, stdout, stderr) = run(&[verb, &rel]);
                 let head: String = stdout.lines().take(1).collect();
                 assert!(!stderr.contains("panicked"), "{name} panicked:\n{stderr}");
                 format!("exit {code}\nstdout: {head}\nstderr: {stderr}")
