@@ -855,6 +855,26 @@ fn refine(
     Ok(())
 }
 
+/// Refines a fit through all its reparameterization steps and measures its final errors.
+fn complete(
+    fit: &mut PieceFit,
+    q: &[Vec2],
+    settings: &FitSettings,
+    diag: f64,
+) -> Result<(), FitError> {
+    refine(
+        fit,
+        q,
+        settings,
+        diag,
+        settings.reparam_iterations,
+        REPARAM_MIN_IMPROVEMENT,
+        None,
+    )?;
+    finish(fit, q);
+    Ok(())
+}
+
 /// The fit's errors at the exact closest points of its final curve, which is what the RMS
 /// and the largest error are reported at.
 fn finish(fit: &mut PieceFit, q: &[Vec2]) {
@@ -923,16 +943,7 @@ fn fit_run(
                 count = count.max(2);
             }
             let mut fit = start_fit(q, degree, count, settings, None)?;
-            refine(
-                &mut fit,
-                q,
-                settings,
-                diag,
-                full,
-                REPARAM_MIN_IMPROVEMENT,
-                None,
-            )?;
-            finish(&mut fit, q);
+            complete(&mut fit, q, settings, diag)?;
             Ok(fit)
         }
         ControlPoints::Auto => {
@@ -1022,16 +1033,7 @@ fn fit_run(
             // The last refinement can move the curve off a criterion it met during the
             // search: then one more control point.
             loop {
-                refine(
-                    &mut fit,
-                    q,
-                    settings,
-                    diag,
-                    full,
-                    REPARAM_MIN_IMPROVEMENT,
-                    None,
-                )?;
-                finish(&mut fit, q);
+                complete(&mut fit, q, settings, diag)?;
                 let count = fit.curve.control().len();
                 if passes(&fit) {
                     return Ok(fit);

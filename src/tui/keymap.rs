@@ -251,7 +251,7 @@ actions! {
     Help, "help", Global, ["?", "F1"], "show or hide this help";
     Quit, "quit", Global, ["q", "Ctrl-c"], "quit (asks first when there are unsaved changes)";
     Save, "save", Global, ["w", "Ctrl-s"], "save the hull file (:w FILE saves as FILE)";
-    Command, "command", Global, [":"], "command line: :w [FILE], :wq, :q, :q!";
+    Command, "command", Global, [":"], "command line: :w, :w FILE, :wq, :q, :q!";
     Undo, "undo", Global, ["u"], "undo the last edit";
     Redo, "redo", Global, ["Ctrl-r"], "redo";
     PrevStation, "prev_station", Global, ["[", "PgUp"], "previous station";

@@ -2,7 +2,7 @@
 //! with live fits, for engineers over SSH.
 //!
 //! The code follows the model/update/view split of the ratatui examples: [`app`] holds the
-//! state and the pure [`app::update`], [`view`] draws it, [`keymap`] maps keys to actions,
+//! state and the pure [`app::update`], [`view()`] draws it, [`keymap`] maps keys to actions,
 //! and [`runtime`] is the event loop on the real terminal.
 
 pub mod app;
