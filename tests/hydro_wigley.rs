@@ -236,29 +236,8 @@ fn clipped_mesh_agrees_with_the_sections_closer_with_more_stations() {
 
 #[test]
 fn wetted_surface_matches_a_fine_surface_integral() {
-    // ∫∫ √(1 + y_x² + y_z²) dx dz over both sides, composite Simpson 2000 × 400.
-    let (nx, nz) = (2000usize, 400usize);
-    let w = |i: usize, n: usize| {
-        if i == 0 || i == n {
-            1.0
-        } else if i % 2 == 1 {
-            4.0
-        } else {
-            2.0
-        }
-    };
-    let (hx, hz) = (L / nx as f64, T / nz as f64);
-    let mut s = 0.0;
-    for i in 0..=nx {
-        let u = 2.0 * (i as f64 * hx - L / 2.0) / L;
-        for j in 0..=nz {
-            let d = (T - j as f64 * hz) / T;
-            let yx = B / 2.0 * (1.0 - d * d) * (-2.0 * u) * (2.0 / L);
-            let yz = B / 2.0 * (1.0 - u * u) * (2.0 * d / T);
-            s += w(i, nx) * w(j, nz) * (1.0 + yx * yx + yz * yz).sqrt();
-        }
-    }
-    let exact = 2.0 * s * hx * hz / 9.0;
+    // ∫∫ √(1 + y_x² + y_z²) dx dz over both sides.
+    let exact = 2.0 * hydro_common::wigley_half_area();
     let mut hull = hydro_common::wigley_classic();
     hull.fit.smoothing = Some(0.0);
     let fitted = FittedHull::new(&hull);

@@ -12,35 +12,6 @@ const L: f64 = 100.0;
 const B: f64 = 10.0;
 const T: f64 = 6.25;
 
-/// The exact half-hull surface area of the Wigley hull up to z = T,
-/// ∫∫ √(1 + y_x² + y_z²) dx dz, by composite Simpson on a fine grid (the integrand is smooth).
-fn wigley_half_area() -> f64 {
-    let (nx, nz) = (2000usize, 400usize);
-    let simpson = |i: usize, n: usize| {
-        if i == 0 || i == n {
-            1.0
-        } else if i % 2 == 1 {
-            4.0
-        } else {
-            2.0
-        }
-    };
-    let (hx, hz) = (L / nx as f64, T / nz as f64);
-    let mut sum = 0.0;
-    for i in 0..=nx {
-        let x = i as f64 * hx;
-        let u = 2.0 * (x - L / 2.0) / L;
-        for j in 0..=nz {
-            let z = j as f64 * hz;
-            let d = (T - z) / T;
-            let yx = B / 2.0 * (1.0 - d * d) * (-2.0 * u) * (2.0 / L);
-            let yz = B / 2.0 * (1.0 - u * u) * (2.0 * d / T);
-            sum += simpson(i, nx) * simpson(j, nz) * (1.0 + yx * yx + yz * yz).sqrt();
-        }
-    }
-    sum * hx * hz / 9.0
-}
-
 #[test]
 fn wigley_loft_comparison_table() {
     let mut hull = hydro_common::wigley_classic();
@@ -48,7 +19,7 @@ fn wigley_loft_comparison_table() {
     hull.fit.smoothing = Some(0.0);
     let fitted = FittedHull::new(&hull);
     let volume = 4.0 * L * B * T / 9.0;
-    let area = wigley_half_area();
+    let area = hydro_common::wigley_half_area();
     let sections = hydrostatics(&hull, &fitted, T).unwrap().volume;
     println!(
         "Wigley L = {L}, B = {B}, T = {T}: V = 4LBT/9 = {volume:.4}, half-hull area = {area:.4} \

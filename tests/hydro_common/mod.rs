@@ -112,3 +112,32 @@ pub fn scaled(hull: &Hull, k: f64, units: Units) -> Hull {
     }
     h
 }
+
+/// The exact half-hull surface area of the classic Wigley hull (L = 100, B = 10, T = 6.25)
+/// up to z = T, ∫∫ √(1 + y_x² + y_z²) dx dz, by composite Simpson on a fine grid (the
+/// integrand is smooth).
+pub fn wigley_half_area() -> f64 {
+    let (l, b, t) = (100.0, 10.0, 6.25);
+    let (nx, nz) = (2000usize, 400usize);
+    let simpson = |i: usize, n: usize| {
+        if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        }
+    };
+    let (hx, hz) = (l / nx as f64, t / nz as f64);
+    let mut sum = 0.0;
+    for i in 0..=nx {
+        let u = 2.0 * (i as f64 * hx - l / 2.0) / l;
+        for j in 0..=nz {
+            let d = (t - j as f64 * hz) / t;
+            let yx = b / 2.0 * (1.0 - d * d) * (-2.0 * u) * (2.0 / l);
+            let yz = b / 2.0 * (1.0 - u * u) * (2.0 * d / t);
+            sum += simpson(i, nx) * simpson(j, nz) * (1.0 + yx * yx + yz * yz).sqrt();
+        }
+    }
+    sum * hx * hz / 9.0
+}
