@@ -494,3 +494,58 @@ fn a_waterline_at_the_top_end_closes_the_waterplane() {
         );
     }
 }
+
+#[test]
+fn resampled_segments_are_equal_to_1e_9_on_every_peer_fit() {
+    use hullfit::spline::gauss::integrate_adaptive;
+    for case in shapes::peer_cases() {
+        let f = fit_section(&case.points, &case.knuckles, &FitSettings::default()).unwrap();
+        let section = &f.section;
+        for n in [100usize, 1000] {
+            let pts = section.resample(n);
+            assert_eq!(pts.len(), n + 1);
+            // Each point's section parameter, found independently by projection; then each
+            // segment's length by adaptive quadrature of the speed.
+            let ts: Vec<f64> = pts.iter().map(|&p| section.nearest(p).0).collect();
+            let speed = |t: f64| {
+                let d = section.derivs(t)[1];
+                d[0].hypot(d[1])
+            };
+            // Every knot of the section, in section parameters: the speed is smooth only
+            // between them, and the quadrature must not straddle one.
+            let mut breaks: Vec<f64> = Vec::new();
+            for (j, piece) in section.pieces().iter().enumerate() {
+                for seg in piece.segments() {
+                    breaks.push(section.to_section_param(j, seg.u0));
+                }
+            }
+            breaks.push(section.param_range().1);
+            let lengths: Vec<f64> = ts
+                .windows(2)
+                .map(|w| {
+                    let mut cuts = vec![w[0]];
+                    cuts.extend(breaks.iter().copied().filter(|&k| k > w[0] && k < w[1]));
+                    cuts.push(w[1]);
+                    cuts.windows(2)
+                        .map(|c| integrate_adaptive(c[0], c[1], 1e-16, 40, &mut |t| speed(t)))
+                        .sum::<f64>()
+                })
+                .collect();
+            if section.pieces().len() == 1 {
+                let step = f.arc_length / n as f64;
+                let worst = lengths
+                    .iter()
+                    .map(|l| (l / step - 1.0).abs())
+                    .fold(0.0, f64::max);
+                assert!(
+                    worst < 1e-9,
+                    "{} N = {n}: segment lengths off by {worst:e}",
+                    case.name
+                );
+            } else {
+                let total: f64 = lengths.iter().sum();
+                assert!((total / f.arc_length - 1.0).abs() < 1e-9, "{}", case.name);
+            }
+        }
+    }
+}

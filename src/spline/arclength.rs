@@ -166,6 +166,11 @@ pub fn param_at_length(curve: &BSpline, table: &ArcTable, s: f64) -> f64 {
     seg.u0 + t * (seg.u1 - seg.u0)
 }
 
+/// The longest step, in a Bézier segment's local parameter, that the fast path of
+/// [`resample_piece`] measures with 3-point Gauss–Legendre: its error grows as the step's
+/// sixth power, and at this length it stays below 1e-12 of the step.
+const FAST_STEP_MAX: f64 = 0.02;
+
 /// Appends `segments + 1` points of `curve` at equal arc-length steps to `out`.
 ///
 /// The points are found in order, each from the one before: a second-order Taylor step of
@@ -200,9 +205,12 @@ pub fn resample_piece(curve: &BSpline, table: &ArcTable, segments: usize, out: &
         let end = table.cumulative[i + 1];
         let guess = taylor_step(seg, p, t, target - s);
         let landed = guess
-            .filter(|&(g, _)| g > t && g <= 1.0)
-            .and_then(|(g, v)| {
+            .filter(|&g| g > t && g <= 1.0 && g - t <= FAST_STEP_MAX)
+            .and_then(|g| {
                 let sg = s + length_gl3(seg, p, t, g);
+                // The speed at g itself, not the Taylor prediction: with the prediction the
+                // tiny residue of every step has one sign, and it adds up along a segment.
+                let v = fast_speed(seg, p, g);
                 let corrected = g - (sg - target) / v;
                 // Accept when the correction is tiny against the step: then its own error,
                 // second order in the correction, is far below round-off.
@@ -219,10 +227,9 @@ pub fn resample_piece(curve: &BSpline, table: &ArcTable, segments: usize, out: &
 }
 
 /// t + Δt with Δt the second-order Taylor step of the inverse arc length t(s) for an arc
-/// length increment `ds` (t' = 1/v, t'' = −v'/v³, v the speed), and the speed predicted
-/// there to first order, which is all the Newton correction after it needs.
+/// length increment `ds` (t' = 1/v, t'' = −v'/v³, v the speed).
 #[inline]
-fn taylor_step(seg: &Segment, p: usize, t: f64, ds: f64) -> Option<(f64, f64)> {
+fn taylor_step(seg: &Segment, p: usize, t: f64, ds: f64) -> Option<f64> {
     let [_, d1, d2] = seg.derivs_local(p, t);
     let v2 = d1[0] * d1[0] + d1[1] * d1[1];
     if !(v2 > 0.0) {
@@ -231,7 +238,7 @@ fn taylor_step(seg: &Segment, p: usize, t: f64, ds: f64) -> Option<(f64, f64)> {
     let v = v2.sqrt();
     let dv = (d1[0] * d2[0] + d1[1] * d2[1]) / v;
     let dt = ds / v - 0.5 * ds * ds * dv / (v2 * v);
-    Some((t + dt, v + dv * dt))
+    Some(t + dt)
 }
 
 #[cfg(test)]
