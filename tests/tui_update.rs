@@ -403,6 +403,11 @@ fn adding_a_station_interpolates_its_neighbours() {
         "ST11",
         "the next station keeps its name"
     );
+    // The new one has a name of its own: no two stations share one.
+    let names: std::collections::BTreeSet<String> = (0..a.hull.stations.len())
+        .map(|k| a.hull.station_name(k))
+        .collect();
+    assert_eq!(names.len(), a.hull.stations.len(), "{names:?}");
     keys(&mut a, "a");
     type_text(&mut a, "abc");
     keys(&mut a, "Enter");

@@ -1352,6 +1352,14 @@ fn add_station(app: &mut App, x: f64) {
         let np = points.len();
         let mut st = Station::new(x, points);
         st.knuckles = knuckles;
+        // The others keep their names: the new one takes its index's default name, or the
+        // next free one after it (there are only so many taken).
+        let taken: Vec<String> = (0..hull.stations.len())
+            .map(|k| hull.station_name(k))
+            .collect();
+        st.name = (at..)
+            .map(|k| format!("ST{k}"))
+            .find(|name| !taken.contains(name));
         hull.stations.insert(at, st);
         sel.station = at;
         sel.point = 0;
