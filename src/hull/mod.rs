@@ -14,7 +14,7 @@ pub mod validate;
 pub mod write;
 
 pub use error::{HullError, Location};
-pub use file::{MAX_HULL_FILE_BYTES, load_hull, parse_hull, read_hull_text};
+pub use file::{MAX_HULL_FILE_BYTES, load_hull, parse_hull, parse_hull_unchecked, read_hull_text};
 pub use import::{ImportOptions, Imported, Layout, import_offsets, read_offsets};
 pub use model::{DEFAULT_HULL_NAME, Design, FitOverrides, Hull, Station, Units};
 pub use summary::summary;
