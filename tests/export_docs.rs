@@ -49,7 +49,7 @@ fn wigley(h: f64) -> Wigley {
 fn simpson(values: &[f64], dx: f64) -> f64 {
     let n = values.len() - 1;
     assert!(
-        n % 2 == 0,
+        n.is_multiple_of(2),
         "Simpson needs an even number of intervals, has {n}"
     );
     let inner: f64 = values[1..n]

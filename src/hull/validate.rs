@@ -372,18 +372,20 @@ fn check_double_back<'s>(
             .to_degrees();
         // Two sharp turns in opposite directions at neighbouring points: no section does
         // that, but rows with y and z swapped or a point typed into the wrong row do.
-        if let Some(prev) = previous_turn {
-            if prev.abs() > ZIGZAG_DEGREES && turn.abs() > ZIGZAG_DEGREES && prev * turn < 0.0 {
-                return Err(src.invalid(
-                    point_span(w[1]),
-                    format!("{label}, point {}", w[1]),
-                    format!(
-                        "the girth zig-zags at points {} and {} (turns of {prev:.0}° and then {turn:.0}°); \
-                         check the order of the points and that no y and z are swapped",
-                        w[0], w[1]
-                    ),
-                ));
-            }
+        if let Some(prev) = previous_turn
+            && prev.abs() > ZIGZAG_DEGREES
+            && turn.abs() > ZIGZAG_DEGREES
+            && prev * turn < 0.0
+        {
+            return Err(src.invalid(
+                point_span(w[1]),
+                format!("{label}, point {}", w[1]),
+                format!(
+                    "the girth zig-zags at points {} and {} (turns of {prev:.0}° and then \
+                     {turn:.0}°); check the order of the points and that no y and z are swapped",
+                    w[0], w[1]
+                ),
+            ));
         }
         previous_turn = Some(turn);
         if cos < limit {

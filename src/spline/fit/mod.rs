@@ -8,12 +8,19 @@
 //! hull's length unit, so μ needs no unit conversion: a hull in mm gives the curve of the same
 //! hull in m, scaled by 1000.
 
-use nalgebra::DMatrix;
+mod fairness;
+mod kkt;
+mod project;
+
+pub use project::project;
 
 use super::FitError;
-use super::basis::{self, MAX_DEGREE};
+use super::basis::MAX_DEGREE;
 use super::curve::{BSpline, Vec2};
 use super::section::Section;
+use fairness::{overshoot_slack, stays_near};
+use kkt::{knot_vector, solve_curve, well_supported};
+use project::{REPARAM_NEWTON_STEPS, project_all};
 
 /// How many control points a section fit uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -283,157 +290,6 @@ fn runs(points: &[Vec2], knuckles: &[usize], diag: f64, notes: &mut Vec<String>)
     out
 }
 
-/// The smallest basis value that counts as "this point supports this control point" in the
-/// Schoenberg–Whitney check. The end basis functions of an unclamped cubic reach only 1/6 at
-/// the domain ends, so the margin must stay below that.
-const SUPPORT_MARGIN: f64 = 0.05;
-
-/// The Schoenberg–Whitney condition with a margin: every control point can be matched to its
-/// own point (in increasing order) at which its basis function is at least
-/// [`SUPPORT_MARGIN`]. Without it the least-squares system is singular or so badly
-/// conditioned that the curve loops between the points.
-fn well_supported(u: &[f64], knots: &[f64], degree: usize, count: usize) -> bool {
-    let n = count - 1;
-    let mut j = 0;
-    for i in 0..=n {
-        loop {
-            let Some(&uj) = u.get(j) else {
-                return false;
-            };
-            j += 1;
-            let span = basis::find_span(n, degree, uj, knots);
-            if span >= i && span <= i + degree {
-                let b = basis::basis_funs(span, uj, degree, knots);
-                if b[i + degree - span] >= SUPPORT_MARGIN {
-                    break;
-                }
-            }
-        }
-    }
-    true
-}
-
-/// Between consecutive points, a sound curve stays within this fraction of their distance
-/// from the straight line joining them. (A quarter circle sampled only at its ends bulges
-/// 0.21 of its chord.) A curve that goes further loops or overshoots: its parameters do not
-/// suit the knots.
-const MAX_BULGE: f64 = 0.25;
-
-/// Between consecutive points, a sound curve is at most this many times longer than their
-/// chord. (A quarter circle sampled only at its ends is 1.11 times its chord.) A longer one
-/// loops, often at a weakly held end of an unclamped curve.
-const MAX_ARC_PER_CHORD: f64 = 1.2;
-
-/// True when the curve is fair between the points' parameters u, as a curve through or near
-/// them should be:
-/// - half-way between consecutive points it is within [`MAX_BULGE`] of its chord there, its
-///   length is within [`MAX_ARC_PER_CHORD`] of the chord's, and it moves forward along the
-///   chord all the way (no loops, no hooks);
-/// - it stays inside the points' bounding box, give or take `slack` (no ringing past a flat
-///   bottom or a wall side: an interpolant with uniform knots rings where the curvature
-///   jumps, at a bilge's tangent points, and would dip below the baseline or widen the beam);
-/// - it turns back and forth no more often than the points' polyline does, counting only
-///   bends that stand out by more than `slack` (no wiggles between sparse points).
-///
-/// It uses the curve's own chords, C(u_j) to C(u_j+1): a least-squares curve passes near the
-/// points, not through them, and the chord of two close points can point anywhere within
-/// their errors.
-fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64], slack: f64) -> bool {
-    // Signed bends along the curve, each as the sagitta κ·h²/8 it makes over the chord h of
-    // its interval: a bend smaller than the slack is noise, not a wiggle.
-    let mut bends = Vec::with_capacity(4 * u.len());
-    let mut b = curve.point(u[0]);
-    for uw in u.windows(2) {
-        let a = b;
-        b = curve.point(uw[1]);
-        let d = [b[0] - a[0], b[1] - a[1]];
-        let len2 = d[0] * d[0] + d[1] * d[1];
-        if len2 == 0.0 {
-            continue;
-        }
-        let c = curve.point(0.5 * (uw[0] + uw[1]));
-        let r = [c[0] - a[0], c[1] - a[1]];
-        let s = ((r[0] * d[0] + r[1] * d[1]) / len2).clamp(0.0, 1.0);
-        let off = [r[0] - s * d[0], r[1] - s * d[1]];
-        if off[0] * off[0] + off[1] * off[1] > MAX_BULGE * MAX_BULGE * len2 {
-            return false;
-        }
-        // A rough length is enough to tell a loop from a fair arc. On the way, the curve
-        // must keep moving forward along the chord: a tangent turned against it is a hook.
-        let (lo, hi) = (uw[0].min(uw[1]), uw[0].max(uw[1]));
-        let sign = if uw[1] >= uw[0] { 1.0 } else { -1.0 };
-        let mut forward = true;
-        let arc = super::gauss::integrate(4, lo, hi, |t| {
-            let [_, d1, d2] = curve.derivs(t);
-            forward &= sign * (d1[0] * d[0] + d1[1] * d[1]) > 0.0;
-            let speed2 = d1[0] * d1[0] + d1[1] * d1[1];
-            let speed = speed2.sqrt();
-            if speed > 0.0 {
-                let curvature = (d1[0] * d2[1] - d1[1] * d2[0]) / (speed2 * speed);
-                bends.push(curvature * len2 / 8.0);
-            }
-            speed
-        });
-        if !forward || arc * arc > MAX_ARC_PER_CHORD * MAX_ARC_PER_CHORD * len2 {
-            return false;
-        }
-    }
-    let (mut plo, mut phi) = (q[0], q[0]);
-    for p in q {
-        for k in 0..2 {
-            plo[k] = plo[k].min(p[k] - slack);
-            phi[k] = phi[k].max(p[k] + slack);
-        }
-    }
-    let inside = |c: &Vec2| (0..2).all(|k| c[k] >= plo[k] && c[k] <= phi[k]);
-    // A segment whose Bézier points are inside is inside (convex hull property); only the
-    // others need the exact extremes of the curve.
-    let p = curve.degree();
-    let all_inside = curve
-        .segments()
-        .iter()
-        .all(|s| s.bezier[..=p].iter().all(inside));
-    if !all_inside {
-        let (lo, hi) = curve.bounding_box();
-        if !(inside(&lo) && inside(&hi)) {
-            return false;
-        }
-    }
-    // The polyline's bends: the turn at a point times the shorter neighbouring chord / 8.
-    let point_bends = q.windows(3).map(|w| {
-        let d1 = [w[1][0] - w[0][0], w[1][1] - w[0][1]];
-        let d2 = [w[2][0] - w[1][0], w[2][1] - w[1][1]];
-        let turn = (d1[0] * d2[1] - d1[1] * d2[0]).atan2(d1[0] * d2[0] + d1[1] * d2[1]);
-        turn * d1[0].hypot(d1[1]).min(d2[0].hypot(d2[1])) / 8.0
-    });
-    bend_reversals(bends, slack) <= bend_reversals(point_bends, slack)
-}
-
-/// How often a sequence of signed bends changes direction, bends within ±`slack` ignored.
-fn bend_reversals(bends: impl IntoIterator<Item = f64>, slack: f64) -> usize {
-    let mut last = 0.0f64;
-    let mut reversals = 0;
-    for b in bends {
-        if b.abs() <= slack {
-            continue;
-        }
-        if last != 0.0 && b.signum() != last.signum() {
-            reversals += 1;
-        }
-        last = b;
-    }
-    reversals
-}
-
-/// Overshoots and wiggles smaller than this fraction of the points' bounding-box diagonal
-/// are too small to matter (0.5 mm on a 1 m section), whatever tolerance the fit has.
-const FAIRNESS_SLACK_RELATIVE: f64 = 5e-4;
-
-/// How far a curve may pass the points' bounding box, and how small a bend counts as none.
-fn overshoot_slack(q: &[Vec2]) -> f64 {
-    FAIRNESS_SLACK_RELATIVE * bbox_diagonal(q)
-}
-
 /// The first least-squares curve of a fit: with the settings' parameterization, moved towards
 /// uniform spacing (in quarter steps) only as far as needed for a sound system: every control
 /// point supported by its own point (Schoenberg–Whitney, with a margin) and a curve that
@@ -504,184 +360,6 @@ pub fn initial_params(points: &[Vec2], kind: Parameterization) -> Vec<f64> {
     t
 }
 
-fn knot_vector(kind: KnotKind, count: usize, degree: usize) -> Vec<f64> {
-    match kind {
-        KnotKind::Uniform => BSpline::uniform_knots(count, degree),
-        KnotKind::Clamped => BSpline::clamped_knots(count, degree),
-    }
-}
-
-/// The smallest pivot of the KKT factorisation, relative to the largest, that is accepted.
-const MIN_PIVOT_RATIO: f64 = 1e-10;
-
-/// Solves the KKT system [AᵀA + μD₂ᵀD₂, Cᵀ; C, 0][P; λ] = [AᵀQ; d] for both coordinates at
-/// once, by LU with partial pivoting.
-fn solve_kkt(
-    q: &[Vec2],
-    u: &[f64],
-    degree: usize,
-    knots: &[f64],
-    count: usize,
-    mu: f64,
-) -> Option<Vec<Vec2>> {
-    let p = degree;
-    let n = count - 1;
-    let size = count + 2;
-    let mut kkt = DMatrix::<f64>::zeros(size, size);
-    let mut rhs = DMatrix::<f64>::zeros(size, 2);
-    for (&uj, qj) in u.iter().zip(q) {
-        let span = basis::find_span(n, p, uj, knots);
-        let b = basis::basis_funs(span, uj, p, knots);
-        let base = span - p;
-        for r in 0..=p {
-            for c in 0..=p {
-                kkt[(base + r, base + c)] += b[r] * b[c];
-            }
-            rhs[(base + r, 0)] += b[r] * qj[0];
-            rhs[(base + r, 1)] += b[r] * qj[1];
-        }
-    }
-    if mu > 0.0 {
-        const D: [f64; 3] = [1.0, -2.0, 1.0];
-        for i in 1..n {
-            for (r, dr) in D.iter().enumerate() {
-                for (c, dc) in D.iter().enumerate() {
-                    kkt[(i - 1 + r, i - 1 + c)] += mu * dr * dc;
-                }
-            }
-        }
-    }
-    let (u_min, u_max) = (knots[p], knots[n + 1]);
-    for (row, (uc, qc)) in [(u_min, q[0]), (u_max, q[q.len() - 1])]
-        .into_iter()
-        .enumerate()
-    {
-        let span = basis::find_span(n, p, uc, knots);
-        let b = basis::basis_funs(span, uc, p, knots);
-        let r = count + row;
-        for (k, bk) in b.iter().enumerate().take(p + 1) {
-            kkt[(r, span - p + k)] = *bk;
-            kkt[(span - p + k, r)] = *bk;
-        }
-        rhs[(r, 0)] = qc[0];
-        rhs[(r, 1)] = qc[1];
-    }
-    let lu = kkt.lu();
-    // Reject near-singular systems: their solutions interpolate to a few digits only, with
-    // loops between the points. The pivot ratio is a cheap lower bound of the condition.
-    let pivots = lu.u().diagonal();
-    let (lo, hi) = pivots.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
-        (lo.min(v.abs()), hi.max(v.abs()))
-    });
-    if !(lo > MIN_PIVOT_RATIO * hi) {
-        return None;
-    }
-    let sol = lu.solve(&rhs)?;
-    let ctrl: Vec<Vec2> = (0..count).map(|i| [sol[(i, 0)], sol[(i, 1)]]).collect();
-    if ctrl.iter().flatten().all(|v| v.is_finite()) {
-        Some(ctrl)
-    } else {
-        None
-    }
-}
-
-/// Least-squares fit at fixed parameters, with a tiny extra smoothing where the system is
-/// singular (too few points in some span).
-fn solve_curve(
-    q: &[Vec2],
-    u: &[f64],
-    degree: usize,
-    knots: &[f64],
-    count: usize,
-    mu: f64,
-) -> Result<BSpline, FitError> {
-    let ctrl = solve_kkt(q, u, degree, knots, count, mu)
-        .or_else(|| solve_kkt(q, u, degree, knots, count, mu.max(1e-9)))
-        .or_else(|| solve_kkt(q, u, degree, knots, count, mu.max(1e-5)))
-        .ok_or(FitError::Singular)?;
-    BSpline::new(degree, knots.to_vec(), ctrl).map_err(FitError::Control)
-}
-
-/// Newton steps allowed for an exact closest point.
-const NEWTON_MAX_ITER: usize = 30;
-
-/// Newton steps per point in one reparameterization step: the outer iteration converges
-/// only linearly, so polishing every projection to round-off there is wasted work.
-const REPARAM_NEWTON_STEPS: usize = 2;
-
-/// Newton's method on g(u) = (C(u) − q)·C'(u) from u0, kept in the domain, with a
-/// backtracking step that never increases the distance. Returns (u, distance², converged).
-fn newton_project(curve: &BSpline, q: Vec2, u0: f64, max_iter: usize) -> (f64, f64, bool) {
-    let (a, b) = curve.domain();
-    let mut u = u0.clamp(a, b);
-    let [mut c, mut d1, mut d2] = curve.derivs(u);
-    let mut f = dist2(c, q);
-    for _ in 0..max_iter {
-        let r = [c[0] - q[0], c[1] - q[1]];
-        let g = r[0] * d1[0] + r[1] * d1[1];
-        let speed2 = d1[0] * d1[0] + d1[1] * d1[1];
-        let h = speed2 + r[0] * d2[0] + r[1] * d2[1];
-        if speed2 == 0.0 || g == 0.0 {
-            return (u, f, true);
-        }
-        // Newton where the model is convex, Gauss–Newton otherwise.
-        let mut step = if h > 0.0 { -g / h } else { -g / speed2 };
-        let mut accepted = None;
-        for _ in 0..12 {
-            let nu = (u + step).clamp(a, b);
-            if nu == u {
-                break;
-            }
-            let nd = curve.derivs(nu);
-            let nf = dist2(nd[0], q);
-            if nf <= f {
-                accepted = Some((nu, nd, nf));
-                break;
-            }
-            step *= 0.5;
-        }
-        let Some((nu, nd, nf)) = accepted else {
-            // No step improves: a minimum (possibly on the domain boundary).
-            return (u, f, true);
-        };
-        let du = (nu - u).abs();
-        u = nu;
-        [c, d1, d2] = nd;
-        f = nf;
-        if du <= 1e-13 * (b - a) {
-            return (u, f, true);
-        }
-    }
-    (u, f, false)
-}
-
-/// The closest point of `curve` to q: (u, distance). Newton from `guess` when given; where
-/// that fails to converge, or there is no guess, Newton from the best of a sampling of every
-/// span.
-pub fn project(curve: &BSpline, q: Vec2, guess: Option<f64>) -> (f64, f64) {
-    if let Some(g) = guess {
-        let (u, f, ok) = newton_project(curve, q, g, NEWTON_MAX_ITER);
-        if ok {
-            return (u, f.sqrt());
-        }
-    }
-    let p = curve.degree();
-    let mut best = (curve.domain().0, f64::INFINITY);
-    const SAMPLES: usize = 8;
-    for s in curve.segments() {
-        for k in 0..=SAMPLES {
-            let t = k as f64 / SAMPLES as f64;
-            let d = dist2(s.point_local(p, t), q);
-            if d < best.1 {
-                best = (s.u0 + t * (s.u1 - s.u0), d);
-            }
-        }
-    }
-    let (u, f, _) = newton_project(curve, q, best.0, NEWTON_MAX_ITER);
-    let (u, f) = if f <= best.1 { (u, f) } else { best };
-    (u, f.sqrt())
-}
-
 /// One piece fitted with a fixed degree and control-point count.
 #[derive(Clone)]
 struct PieceFit {
@@ -709,36 +387,6 @@ impl PieceFit {
     }
 }
 
-/// Closest-point parameters of the interior points (ends stay at the domain ends, where the
-/// constraints hold them) and their squared errors: exact closest points, or only
-/// `newton_steps` Newton steps from the guesses.
-fn project_all(
-    curve: &BSpline,
-    q: &[Vec2],
-    guesses: &[f64],
-    newton_steps: Option<usize>,
-) -> (Vec<f64>, Vec<f64>) {
-    let m = q.len() - 1;
-    let (a, b) = curve.domain();
-    let mut params = Vec::with_capacity(q.len());
-    let mut errs = Vec::with_capacity(q.len());
-    for (j, (&qj, &g)) in q.iter().zip(guesses).enumerate() {
-        let (u, d) = if j == 0 {
-            (a, dist2(curve.point(a), qj).sqrt())
-        } else if j == m {
-            (b, dist2(curve.point(b), qj).sqrt())
-        } else if let Some(steps) = newton_steps {
-            let (u, f, _) = newton_project(curve, qj, g, steps);
-            (u, f.sqrt())
-        } else {
-            project(curve, qj, Some(g))
-        };
-        params.push(u);
-        errs.push(d * d);
-    }
-    (params, errs)
-}
-
 /// The first fit of one run with `count` control points of `degree`, with its closest-point
 /// parameters and errors. `warm` are parameters from a fit with another count, which start
 /// this one closer to its own closest points than the settings' parameterization would.
@@ -753,20 +401,20 @@ fn start_fit(
     // Warm parameters come from a fit near this one: they are kept even where the curve is
     // not sound (refinement may mend it), which spares the whole chain of blends for every
     // count of the search.
-    if let Some(u) = warm {
-        if let Ok(curve) = solve_curve(q, u, degree, &knots, count, settings.smoothing) {
-            let sound = stays_near(&curve, q, u, overshoot_slack(q));
-            let (params, sq_errors) = project_all(&curve, q, u, Some(REPARAM_NEWTON_STEPS));
-            return Ok(PieceFit {
-                curve,
-                fitted_at: u.to_vec(),
-                params,
-                sq_errors,
-                iterations: 0,
-                blend: 0.0,
-                sound,
-            });
-        }
+    if let Some(u) = warm
+        && let Ok(curve) = solve_curve(q, u, degree, &knots, count, settings.smoothing)
+    {
+        let sound = stays_near(&curve, q, u, overshoot_slack(q));
+        let (params, sq_errors) = project_all(&curve, q, u, Some(REPARAM_NEWTON_STEPS));
+        return Ok(PieceFit {
+            curve,
+            fitted_at: u.to_vec(),
+            params,
+            sq_errors,
+            iterations: 0,
+            blend: 0.0,
+            sound,
+        });
     }
     let (curve, u0, blend, sound) = first_fit(q, settings, &knots, degree, count)?;
     let (params, sq_errors) = project_all(&curve, q, &u0, Some(REPARAM_NEWTON_STEPS));
