@@ -22,7 +22,7 @@ pub(super) const MAX_ARC_PER_CHORD: f64 = 1.2;
 /// - half-way between consecutive points it is within [`MAX_BULGE`] of its chord there, its
 ///   length is within [`MAX_ARC_PER_CHORD`] of the chord's, and it moves forward along the
 ///   chord all the way (no loops, no hooks);
-/// - it stays inside the points' bounding box, give or take `slack` (no ringing past a flat
+/// - it stays inside the points' bounding box, give or take twice `slack` (no ringing past a flat
 ///   bottom or a wall side: an interpolant with uniform knots rings where the curvature
 ///   jumps, at a bilge's tangent points, and would dip below the baseline or widen the beam);
 /// - it turns back and forth no more often than the points' polyline does, counting only
@@ -74,8 +74,8 @@ pub(super) fn stays_near(curve: &BSpline, q: &[Vec2], u: &[f64], slack: f64) -> 
     let (mut plo, mut phi) = (q[0], q[0]);
     for p in q {
         for k in 0..2 {
-            plo[k] = plo[k].min(p[k] - slack);
-            phi[k] = phi[k].max(p[k] + slack);
+            plo[k] = plo[k].min(p[k] - OVERSHOOT_SHARE * slack);
+            phi[k] = phi[k].max(p[k] + OVERSHOOT_SHARE * slack);
         }
     }
     let inside = |c: &Vec2| (0..2).all(|k| c[k] >= plo[k] && c[k] <= phi[k]);
@@ -122,7 +122,13 @@ pub(super) fn bend_reversals(bends: impl IntoIterator<Item = f64>, slack: f64) -
 /// are too small to matter (0.5 mm on a 1 m section), whatever tolerance the fit has.
 pub(super) const FAIRNESS_SLACK_RELATIVE: f64 = 5e-4;
 
-/// How far a curve may pass the points' bounding box, and how small a bend counts as none.
+/// A curve fitted within the default tolerance to a flat bottom may dip below it by about
+/// as much as its points' errors: twice the slack lets that pass, and a bulge past a wall
+/// side or a hook at a deck edge (centimetres on a ship) still fails.
+const OVERSHOOT_SHARE: f64 = 2.0;
+
+/// How small a bend counts as none; a curve may pass the points' bounding box by
+/// [`OVERSHOOT_SHARE`] times as much.
 pub(super) fn overshoot_slack(q: &[Vec2]) -> f64 {
     FAIRNESS_SLACK_RELATIVE * bbox_diagonal(q)
 }

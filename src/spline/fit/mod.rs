@@ -398,15 +398,15 @@ fn start_fit(
     warm: Option<&[f64]>,
 ) -> Result<PieceFit, FitError> {
     let knots = knot_vector(settings.knots, count, degree);
-    // Warm parameters come from a fit near this one: they are kept even where the curve is
-    // not sound (refinement may mend it), which spares the whole chain of blends for every
-    // count of the search.
+    // Warm parameters come from a fit near this one; where they give an unsound curve, the
+    // settings' parameterization (blended as far as needed) may still give a sound one.
+    let mut unsound_warm = None;
     if let Some(u) = warm
         && let Ok(curve) = solve_curve(q, u, degree, &knots, count, settings.smoothing)
     {
         let sound = stays_near(&curve, q, u, overshoot_slack(q));
         let (params, sq_errors) = project_all(&curve, q, u, Some(REPARAM_NEWTON_STEPS));
-        return Ok(PieceFit {
+        let fit = PieceFit {
             curve,
             fitted_at: u.to_vec(),
             params,
@@ -414,9 +414,16 @@ fn start_fit(
             iterations: 0,
             blend: 0.0,
             sound,
-        });
+        };
+        if sound {
+            return Ok(fit);
+        }
+        unsound_warm = Some(fit);
     }
     let (curve, u0, blend, sound) = first_fit(q, settings, &knots, degree, count)?;
+    if !sound && let Some(fit) = unsound_warm {
+        return Ok(fit);
+    }
     let (params, sq_errors) = project_all(&curve, q, &u0, Some(REPARAM_NEWTON_STEPS));
     Ok(PieceFit {
         curve,
@@ -550,6 +557,89 @@ const AREA_TOLERANCE_SHARE: f64 = 0.2;
 /// The most control points of the curve whose area the automatic count must keep.
 const AREA_REFERENCE_MAX_COUNT: usize = 32;
 
+/// The curve of a run where no count meets the tolerance with a fair curve. "Up to
+/// interpolation" ends at the interpolating curve where that is fair. Otherwise (unevenly
+/// spaced points, or a curvature jump, with uniform knots) the fair curve closest to the
+/// points if it meets the tolerance (it missed only the area), else the full-count fit if it
+/// meets the tolerance, else the interpolating curve: the tolerance comes first, even if the
+/// curve then passes the points' box or bends more than they do. Notes say which.
+fn fallback(
+    run: &RunFit<'_>,
+    full: PieceFit,
+    interpolant: Option<PieceFit>,
+    closest: Option<PieceFit>,
+    label: &str,
+    notes: &mut Vec<String>,
+) -> Result<PieceFit, FitError> {
+    let target = run.target;
+    if let Some(mut exact) = interpolant.clone().filter(|f| f.sound) {
+        notes.push(format!(
+            "{label}no smoothed fit meets the tolerance: the points are interpolated"
+        ));
+        finish(&mut exact, run.q);
+        return Ok(exact);
+    }
+    if let Some(mut fair) = closest.filter(|c| c.max_error() <= target) {
+        notes.push(format!(
+            "{label}no fair curve keeps the area of the interpolating one: the closest is {:.2e} from a point",
+            fair.max_error()
+        ));
+        finish(&mut fair, run.q);
+        return Ok(fair);
+    }
+    // Interpolation is the limit of ever less smoothing: on the way there a curve may meet
+    // the tolerance while ringing less than the interpolant.
+    let mut best = full;
+    let mut smoothing = run.settings.smoothing;
+    for _ in 0..SMOOTHING_STEPS_DOWN {
+        if best.max_error() <= target || !(smoothing > 0.0) {
+            break;
+        }
+        smoothing *= 0.1;
+        let lighter = FitSettings {
+            smoothing,
+            ..*run.settings
+        };
+        let count = best.curve.control().len();
+        let mut f = start_fit(run.q, run.degree, count, &lighter, Some(&best.params))?;
+        complete(&mut f, run.q, &lighter, run.diag)?;
+        if f.max_error() < best.max_error() {
+            best = f;
+        }
+    }
+    if best.max_error() > target
+        && let Some(exact) = interpolant
+    {
+        best = exact;
+    }
+    if best.curve.control().len() == run.q.len() && best.max_error() <= 1e-9 * run.diag {
+        notes.push(format!(
+            "{label}only the interpolating curve meets the tolerance; {NOT_QUITE_FAIR}"
+        ));
+    } else {
+        notes.push(format!("{label}{NOT_QUITE_FAIR}"));
+    }
+    finish(&mut best, run.q);
+    Ok(best)
+}
+
+/// How many times the fallback divides the smoothing by 10 on its way to interpolation.
+const SMOOTHING_STEPS_DOWN: usize = 3;
+
+/// What [`fallback`] needs of the run being fitted.
+struct RunFit<'a> {
+    q: &'a [Vec2],
+    degree: usize,
+    settings: &'a FitSettings,
+    diag: f64,
+    target: f64,
+}
+
+/// The note of a fit that meets the tolerance only with a curve that fails a fairness check.
+const NOT_QUITE_FAIR: &str = "the curve is not quite fair (it leaves the points' box, or \
+    bends more than they do, where the curvature jumps or the points are unevenly spaced): \
+    check it, or mark a knuckle there";
+
 /// Fits one run of distinct points according to the settings: fixed count or automatic.
 fn fit_run(
     q: &[Vec2],
@@ -610,11 +700,14 @@ fn fit_run(
             } else {
                 0.1 * target
             };
-            // An interpolant that rings or loops is no reference for the area.
             let reference = start_fit(q, degree, reference_count, &interpolating, None)
                 .ok()
-                .filter(|f| f.sound && f.max_error() <= reference_error);
-            let area_ref = reference.as_ref().map(|f| f.curve.area());
+                .filter(|f| f.max_error() <= reference_error);
+            // An interpolant that rings or loops is no reference for the area.
+            let area_ref = reference
+                .as_ref()
+                .filter(|f| f.sound)
+                .map(|f| f.curve.area());
             let interpolant = reference.filter(|_| reference_count == points);
             let area_allowance = area_ref.map(|a| {
                 AREA_TOLERANCE_SHARE * settings.tolerance * (a.abs() + 1e-3 * diag * diag)
@@ -687,30 +780,14 @@ fn fit_run(
                     return Ok(fit);
                 }
                 if count >= points {
-                    // Even one control point per point misses the tolerance with the
-                    // smoothing: "up to interpolation" ends at the interpolating curve,
-                    // unless that one hooks or loops between the points (unevenly spaced
-                    // points with uniform knots): then the closest fair curve is better.
-                    return Ok(match interpolant {
-                        Some(mut exact) if exact.sound => {
-                            notes.push(format!(
-                                "{label}no smoothed fit meets the tolerance: the points are interpolated"
-                            ));
-                            finish(&mut exact, q);
-                            exact
-                        }
-                        exact => match closest {
-                            Some(mut fair) => {
-                                finish(&mut fair, q);
-                                notes.push(format!(
-                                    "{label}no fair curve meets the tolerance (the points are very unevenly spaced): the closest one is {:.2e} from a point",
-                                    fair.max_error()
-                                ));
-                                fair
-                            }
-                            None => exact.unwrap_or(fit),
-                        },
-                    });
+                    let run = RunFit {
+                        q,
+                        degree,
+                        settings,
+                        diag,
+                        target,
+                    };
+                    return fallback(&run, fit, interpolant, closest, label, notes);
                 }
                 fit = start_fit(q, degree, count + 1, settings, Some(&fit.params))?;
             }
