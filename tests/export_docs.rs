@@ -13,37 +13,12 @@ use hullfit::export::{BodyPlanOptions, CurveSeries, body_plan_svg, curves_of_for
 use hullfit::fitted::FittedHull;
 use hullfit::hull::{Hull, Units};
 
-const L: f64 = 100.0;
-const B: f64 = 10.0;
-const T: f64 = 6.25;
+use support::hydro_common::{WIGLEY_LBT, WigleyExact, wigley_exact};
+
+const L: f64 = WIGLEY_LBT.0;
+const B: f64 = WIGLEY_LBT.1;
+const T: f64 = WIGLEY_LBT.2;
 const RHO: f64 = 1.025;
-
-/// Closed-form hydrostatics of the Wigley hull y = (B/2)(1 − s²)(1 − ((T − z)/T)²),
-/// s = 2(x − L/2)/L, at draft h (0 < h ≤ T). With f = h(2T − h)/T² the waterline's breadth
-/// factor: WPA = (2/3)LBf, V = ∫WPA dz = (2/3)LB h²(3T − h)/(3T²),
-/// KB = h(8T − 3h)/(4(3T − h)), I_T = (4/105)LB³f³, I_L = BfL³/30, LCB = LCF = L/2.
-struct Wigley {
-    volume: f64,
-    kb: f64,
-    wpa: f64,
-    bmt: f64,
-    bml: f64,
-}
-
-fn wigley(h: f64) -> Wigley {
-    let f = h * (2.0 * T - h) / (T * T);
-    let volume = 2.0 / 3.0 * L * B * h * h * (3.0 * T - h) / (3.0 * T * T);
-    let wpa = 2.0 / 3.0 * L * B * f;
-    let it = 4.0 / 105.0 * L * B.powi(3) * f.powi(3);
-    let il = B * f * L.powi(3) / 30.0;
-    Wigley {
-        volume,
-        kb: h * (8.0 * T - 3.0 * h) / (4.0 * (3.0 * T - h)),
-        wpa,
-        bmt: it / volume,
-        bml: il / volume,
-    }
-}
 
 /// Simpson's rule over equally spaced stations (an odd count).
 fn simpson(values: &[f64], dx: f64) -> f64 {
@@ -62,7 +37,7 @@ fn simpson(values: &[f64], dx: f64) -> f64 {
 
 /// The same quantities from the fitted sections' exact submerged integrals, integrated over
 /// the stations with Simpson's rule: an independent check of the closed forms.
-fn from_sections(hull: &Hull, fitted: &FittedHull, h: f64) -> Wigley {
+fn from_sections(hull: &Hull, fitted: &FittedHull, h: f64) -> WigleyExact {
     let dx = hull.stations[1].x - hull.stations[0].x;
     let subs: Vec<_> = fitted
         .stations
@@ -90,12 +65,13 @@ fn from_sections(hull: &Hull, fitted: &FittedHull, h: f64) -> Wigley {
                 .collect::<Vec<_>>(),
             dx,
         );
-    Wigley {
+    WigleyExact {
         volume,
         kb: moment / volume,
         wpa,
         bmt: it / volume,
         bml: il / volume,
+        midship: 2.0 * subs[hull.stations.len() / 2].area,
     }
 }
 
@@ -114,7 +90,7 @@ fn closed_form_wigley_hydrostatics_match_the_fitted_sections() {
     // Not at T itself: there the waterline meets the sections' upper ends, where a crossing is
     // a matter of round-off.
     for h in [0.5, 1.0, 2.5, 4.0, 6.0] {
-        let a = wigley(h);
+        let a = wigley_exact(h);
         let b = from_sections(&hull, &fitted, h);
         for (what, x, y, tol) in [
             // Sections, waterline breadths and their moments are quadratic in x (Simpson is
@@ -124,6 +100,9 @@ fn closed_form_wigley_hydrostatics_match_the_fitted_sections() {
             ("WPA", a.wpa, b.wpa, 1e-5),
             ("BMt", a.bmt, b.bmt, 1e-3),
             ("BMl", a.bml, b.bml, 1e-3),
+            // One section alone, without the averaging along the length: the interpolant of a
+            // parabola at chord-length parameters is not the parabola (~6e-5 near the keel).
+            ("midship area", a.midship, b.midship, 1e-4),
         ] {
             let rel = (x - y).abs() / x.abs();
             assert!(
@@ -133,7 +112,7 @@ fn closed_form_wigley_hydrostatics_match_the_fitted_sections() {
         }
     }
     // At the design draft the closed form is the textbook V = 4LBT/9 and KB = 5T/8.
-    let d = wigley(T);
+    let d = wigley_exact(T);
     assert!(
         (d.volume - 4.0 * L * B * T / 9.0).abs() < 1e-9 * d.volume,
         "{}",
@@ -145,8 +124,8 @@ fn closed_form_wigley_hydrostatics_match_the_fitted_sections() {
 /// The curves-of-form series of the Wigley hull (LCB and LCF are L/2 by symmetry; TPC and MCT
 /// with GMl ≈ BMl as in the hydrostatics contract).
 fn wigley_series(drafts: &[f64]) -> Vec<CurveSeries> {
-    let w: Vec<Wigley> = drafts.iter().map(|&h| wigley(h)).collect();
-    let series = |name: &str, unit: &str, f: &dyn Fn(&Wigley) -> f64| CurveSeries {
+    let w: Vec<WigleyExact> = drafts.iter().map(|&h| wigley_exact(h)).collect();
+    let series = |name: &str, unit: &str, f: &dyn Fn(&WigleyExact) -> f64| CurveSeries {
         name: name.to_string(),
         unit: unit.to_string(),
         values: w.iter().map(f).collect(),

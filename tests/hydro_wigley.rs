@@ -12,46 +12,18 @@ use hullfit::hydro::{
 };
 use hullfit::loft::{LoftKind, LoftOptions, loft};
 
-const L: f64 = 100.0;
-const B: f64 = 10.0;
-const T: f64 = 6.25;
+use hydro_common::{WIGLEY_LBT, wigley_exact};
+
+const L: f64 = WIGLEY_LBT.0;
+const B: f64 = WIGLEY_LBT.1;
+const T: f64 = WIGLEY_LBT.2;
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
 
-/// The Wigley hull's exact hydrostatics at a waterline `d` ≤ T (sections defined up to T).
-/// With g(d) = 1 − (1 − d/T)², the waterline half-breadth is (B/2)(1 − u²) g(d):
-/// V = (2/3) B L (d²/T − d³/(3T²)), A_wp = (2/3) B L g, KB = (2d³/(3T) − d⁴/(4T²)) / (d²/T − d³/(3T²)),
-/// I_T = (2/3)(B/2)³ g³ (L/2)(32/35), I_L = B g L³/30, A_M = B (d²/T − d³/(3T²)).
-struct Exact {
-    volume: f64,
-    wpa: f64,
-    kb: f64,
-    bmt: f64,
-    bml: f64,
-    midship: f64,
-}
-
-fn exact(d: f64) -> Exact {
-    let g = 1.0 - (1.0 - d / T).powi(2);
-    let area_z = d * d / T - d.powi(3) / (3.0 * T * T);
-    let moment_z = 2.0 * d.powi(3) / (3.0 * T) - d.powi(4) / (4.0 * T * T);
-    let volume = 2.0 / 3.0 * B * L * area_z;
-    let i_t = 2.0 / 3.0 * (B / 2.0).powi(3) * g.powi(3) * (L / 2.0) * (32.0 / 35.0);
-    let i_l = B * g * L.powi(3) / 30.0;
-    Exact {
-        volume,
-        wpa: 2.0 / 3.0 * B * L * g,
-        kb: moment_z / area_z,
-        bmt: i_t / volume,
-        bml: i_l / volume,
-        midship: B * area_z,
-    }
-}
-
 fn check_design_draft(h: &Hydrostatics, tol: f64, tol_bm: f64) {
-    let e = exact(T);
+    let e = wigley_exact(T);
     // At T: V = 4LBT/9, A_wp = 2LB/3, KB = 5T/8, BMt = 3B²/(35T), BMl = 3L²/(40T).
     assert!((e.volume - 4.0 * L * B * T / 9.0).abs() < 1e-9);
     assert!((e.kb - 5.0 * T / 8.0).abs() < 1e-12);
@@ -138,7 +110,7 @@ fn wigley_table_over_drafts_matches_the_closed_forms() {
     let rows = table(&hull, &fitted, &drafts).unwrap();
     let mut prev = 0.0;
     for (h, &d) in rows.iter().zip(&drafts) {
-        let e = exact(d);
+        let e = wigley_exact(d);
         let errs = [
             rel(h.volume, e.volume),
             rel(h.wpa, e.wpa),

@@ -8,8 +8,7 @@ use std::time::Instant;
 use clap::Args;
 use serde::Serialize;
 
-use super::CliError;
-use super::export::load_fitted;
+use super::{CliError, load_fitted};
 use crate::fitted::{FittedHull, fit_station};
 use crate::hydro::HydroModel;
 use crate::loft::{self, LoftOptions};

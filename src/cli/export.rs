@@ -4,11 +4,10 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 
-use super::CliError;
 use super::hydro::parse_drafts;
+use super::{CliError, load_fitted};
 use crate::export::{self, BodyPlanOptions, CurveSeries, ExportError};
-use crate::fitted::FittedHull;
-use crate::hull::{self, Hull};
+
 use crate::hydro::{HydroModel, Hydrostatics};
 use crate::loft::{self, LoftKind, LoftOptions, MeshFormat};
 
@@ -65,28 +64,6 @@ pub enum LoftArg {
     Linear,
     /// A cubic spline in x through corresponding points, with intermediate sections.
     Smooth,
-}
-
-/// Loads and fits the hull, refusing hulls whose stations cannot all be fitted.
-pub(super) fn load_fitted(file: &Path) -> Result<(Hull, FittedHull), CliError> {
-    let hull = hull::load_hull(file)?;
-    let origin = file.display().to_string();
-    hull.ready_for_loft(&origin)?;
-    let fitted = FittedHull::new(&hull);
-    let failed: Vec<String> = fitted
-        .failures()
-        .map(|(i, e)| {
-            format!(
-                "{origin}: station \"{}\" (index {i}): {e}",
-                hull.station_name(i)
-            )
-        })
-        .collect();
-    if failed.is_empty() {
-        Ok((hull, fitted))
-    } else {
-        Err(CliError::data(failed.join("\n")))
-    }
 }
 
 fn export_error(path: &Path, e: ExportError) -> CliError {

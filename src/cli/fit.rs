@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 use serde::Serialize;
 
-use super::CliError;
+use super::{CliError, all_fitted};
 use crate::fitted::FittedHull;
 use crate::hull::{self, Hull};
 use crate::spline::BSpline;
@@ -216,19 +216,5 @@ pub fn run(args: &FitArgs) -> Result<(), CliError> {
     std::io::stdout()
         .write_all(text.as_bytes())
         .map_err(|e| CliError::io(format!("cannot write to stdout: {e}")))?;
-    let failed: Vec<String> = fitted
-        .failures()
-        .map(|(i, e)| {
-            format!(
-                "{}: station \"{}\" (index {i}): {e}",
-                args.file.display(),
-                hull.station_name(i)
-            )
-        })
-        .collect();
-    if failed.is_empty() {
-        Ok(())
-    } else {
-        Err(CliError::data(failed.join("\n")))
-    }
+    all_fitted(&args.file, &hull, &fitted)
 }

@@ -3,9 +3,12 @@
 //! Every verb is a thin layer over library calls. Data goes to stdout, messages to stderr,
 //! and every failure maps to an exit code of the contract through [`CliError`].
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+
+use crate::fitted::FittedHull;
+use crate::hull::{self, Hull};
 
 mod bench;
 mod export;
@@ -64,6 +67,35 @@ impl From<crate::hull::HullError> for CliError {
             code: if e.is_io() { EXIT_IO } else { EXIT_DATA },
             message: e.to_string(),
         }
+    }
+}
+
+/// Loads and fits the hull, refusing hulls whose stations cannot all be fitted (the loft,
+/// the hydrostatics of a mesh and the drawings would be of a different hull).
+fn load_fitted(file: &Path) -> Result<(Hull, FittedHull), CliError> {
+    let hull = hull::load_hull(file)?;
+    hull.ready_for_loft(&file.display().to_string())?;
+    let fitted = FittedHull::new(&hull);
+    all_fitted(file, &hull, &fitted)?;
+    Ok((hull, fitted))
+}
+
+/// An error naming every station of `file` that could not be fitted, and why.
+fn all_fitted(file: &Path, hull: &Hull, fitted: &FittedHull) -> Result<(), CliError> {
+    let failed: Vec<String> = fitted
+        .failures()
+        .map(|(i, e)| {
+            format!(
+                "{}: station \"{}\" (index {i}): {e}",
+                file.display(),
+                hull.station_name(i)
+            )
+        })
+        .collect();
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::data(failed.join("\n")))
     }
 }
 

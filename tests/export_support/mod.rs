@@ -4,37 +4,22 @@
 
 use hullfit::hull::{Design, Hull, Station, Units};
 
-/// The Wigley hull y = (B/2)(1 − (2ξ/L)²)(1 − (d/T)²), ξ = x − L/2, d = T − z, with
-/// `stations` stations and `waterlines` offsets each, expressed in `units`.
+#[path = "../hydro_common/mod.rs"]
+pub mod hydro_common;
+
+use hydro_common::WIGLEY_LBT;
+
+/// The classical Wigley hull (L 100 m, B 10 m, T 6.25 m, sections up to T) with `stations`
+/// stations named ST0, ST1, … and `waterlines` offsets each, expressed in `units`; no depth
+/// given, sea water.
 pub fn wigley(stations: usize, waterlines: usize, units: Units) -> Hull {
-    let k = 1.0 / units.metres();
-    let (l, b, t) = (100.0, 10.0, 6.25);
-    let mut hull = Hull {
-        name: String::from("Wigley hull"),
-        units,
-        design: Design {
-            lpp: Some(l * k),
-            beam: Some(b * k),
-            draft: Some(t * k),
-            depth: None,
-            density: Some(1.025),
-        },
-        ..Hull::default()
-    };
-    for i in 0..stations {
-        let x = l * i as f64 / (stations - 1) as f64;
-        let xi = 2.0 * (x - 0.5 * l) / l;
-        let half = 0.5 * b * (1.0 - xi * xi);
-        let points = (0..waterlines)
-            .map(|j| {
-                let z = t * j as f64 / (waterlines - 1) as f64;
-                let d = (t - z) / t;
-                [half * (1.0 - d * d) * k, z * k]
-            })
-            .collect();
-        let mut st = Station::new(x * k, points);
+    let (l, b, t) = WIGLEY_LBT;
+    let metres = hydro_common::wigley(l, b, t, stations, waterlines, t);
+    let mut hull = hydro_common::scaled(&metres, 1.0 / units.metres(), units);
+    hull.design.depth = None;
+    hull.design.density = Some(1.025);
+    for (i, st) in hull.stations.iter_mut().enumerate() {
         st.name = Some(format!("ST{i}"));
-        hull.stations.push(st);
     }
     hull
 }

@@ -40,6 +40,41 @@ pub fn wigley_classic() -> Hull {
     wigley(100.0, 10.0, 6.25, 21, 11, 6.25)
 }
 
+/// The classical Wigley hull's dimensions (m): L, B, T.
+pub const WIGLEY_LBT: (f64, f64, f64) = (100.0, 10.0, 6.25);
+
+/// The exact hydrostatics of the classical Wigley hull at a waterline `d` ≤ T (sections
+/// defined up to T). With g(d) = 1 − (1 − d/T)², the waterline half-breadth is
+/// (B/2)(1 − u²) g(d): V = (2/3) B L (d²/T − d³/(3T²)), A_wp = (2/3) B L g,
+/// KB = (2d³/(3T) − d⁴/(4T²)) / (d²/T − d³/(3T²)), I_T = (2/3)(B/2)³ g³ (L/2)(32/35),
+/// I_L = B g L³/30, A_M = B (d²/T − d³/(3T²)); LCB = LCF = L/2.
+pub struct WigleyExact {
+    pub volume: f64,
+    pub wpa: f64,
+    pub kb: f64,
+    pub bmt: f64,
+    pub bml: f64,
+    pub midship: f64,
+}
+
+pub fn wigley_exact(d: f64) -> WigleyExact {
+    let (l, b, t) = WIGLEY_LBT;
+    let g = 1.0 - (1.0 - d / t).powi(2);
+    let area_z = d * d / t - d.powi(3) / (3.0 * t * t);
+    let moment_z = 2.0 * d.powi(3) / (3.0 * t) - d.powi(4) / (4.0 * t * t);
+    let volume = 2.0 / 3.0 * b * l * area_z;
+    let i_t = 2.0 / 3.0 * (b / 2.0).powi(3) * g.powi(3) * (l / 2.0) * (32.0 / 35.0);
+    let i_l = b * g * l.powi(3) / 30.0;
+    WigleyExact {
+        volume,
+        wpa: 2.0 / 3.0 * b * l * g,
+        kb: moment_z / area_z,
+        bmt: i_t / volume,
+        bml: i_l / volume,
+        midship: b * area_z,
+    }
+}
+
 /// A box barge of length `l`, half-breadth `b`, depth `d` with a bilge of "radius" `r` made
 /// of hand-set control points: a straight bottom, a quadratic Bézier corner with control
 /// points (b − r, 0), (b, 0), (b, r), a straight vertical side. Three pieces (knuckles at

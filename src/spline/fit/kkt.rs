@@ -120,8 +120,13 @@ pub(super) fn solve_kkt(
     }
 }
 
+/// The smoothing weights tried, in turn, where the system with the settings' μ is singular
+/// (too few points in some span): a tiny penalty on the second differences ties each
+/// unsupported control point to its neighbours.
+const RESCUE_SMOOTHING: [f64; 2] = [1e-9, 1e-5];
+
 /// Least-squares fit at fixed parameters, with a tiny extra smoothing where the system is
-/// singular (too few points in some span).
+/// singular. Only a weight larger than the last one tried can change the outcome.
 pub(super) fn solve_curve(
     q: &[Vec2],
     u: &[f64],
@@ -130,9 +135,9 @@ pub(super) fn solve_curve(
     count: usize,
     mu: f64,
 ) -> Result<BSpline, FitError> {
-    let ctrl = solve_kkt(q, u, degree, knots, count, mu)
-        .or_else(|| solve_kkt(q, u, degree, knots, count, mu.max(1e-9)))
-        .or_else(|| solve_kkt(q, u, degree, knots, count, mu.max(1e-5)))
+    let ctrl = std::iter::once(mu)
+        .chain(RESCUE_SMOOTHING.into_iter().filter(|&m| m > mu))
+        .find_map(|m| solve_kkt(q, u, degree, knots, count, m))
         .ok_or(FitError::Singular)?;
     BSpline::new(degree, knots.to_vec(), ctrl).map_err(FitError::Control)
 }

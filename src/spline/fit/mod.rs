@@ -18,7 +18,7 @@ use super::FitError;
 use super::basis::MAX_DEGREE;
 use super::curve::{BSpline, Vec2};
 use super::section::Section;
-use fairness::{overshoot_slack, stays_near};
+use fairness::Fairness;
 use kkt::{knot_vector, solve_curve, well_supported};
 use project::{REPARAM_NEWTON_STEPS, project_all};
 
@@ -296,12 +296,16 @@ fn runs(points: &[Vec2], knuckles: &[usize], diag: f64, notes: &mut Vec<String>)
 /// stays near the points' polyline. Unevenly spaced points with uniform knots otherwise
 /// leave knot spans without points. Returns the curve, its parameters and the blend weight used (0 = as set).
 fn first_fit(
-    q: &[Vec2],
-    settings: &FitSettings,
+    run: &RunFit<'_>,
     knots: &[f64],
-    degree: usize,
     count: usize,
 ) -> Result<(BSpline, Vec<f64>, f64, bool), FitError> {
+    let RunFit {
+        q,
+        degree,
+        settings,
+        ..
+    } = *run;
     let chosen = initial_params(q, settings.parameterization);
     let uniform = initial_params(q, Parameterization::Uniform);
     let weights: &[f64] = if settings.parameterization == Parameterization::Uniform {
@@ -321,7 +325,7 @@ fn first_fit(
         }
         match solve_curve(q, &u, degree, knots, count, settings.smoothing) {
             Ok(curve) => {
-                let sound = stays_near(&curve, q, &u, overshoot_slack(q));
+                let sound = run.fairness.accepts(&curve, &u);
                 if sound || w >= 1.0 {
                     return Ok((curve, u, w, sound));
                 }
@@ -373,7 +377,8 @@ struct PieceFit {
     iterations: usize,
     /// How far the starting parameters were moved towards uniform spacing (0 = not at all).
     blend: f64,
-    /// Whether the curve passes [`stays_near`]: no loops, hooks or bulges between points.
+    /// Whether the curve passes [`Fairness::accepts`]: no loops, hooks, bulges, ringing or
+    /// wiggles between the points.
     sound: bool,
 }
 
@@ -390,13 +395,13 @@ impl PieceFit {
 /// The first fit of one run with `count` control points of `degree`, with its closest-point
 /// parameters and errors. `warm` are parameters from a fit with another count, which start
 /// this one closer to its own closest points than the settings' parameterization would.
-fn start_fit(
-    q: &[Vec2],
-    degree: usize,
-    count: usize,
-    settings: &FitSettings,
-    warm: Option<&[f64]>,
-) -> Result<PieceFit, FitError> {
+fn start_fit(run: &RunFit<'_>, count: usize, warm: Option<&[f64]>) -> Result<PieceFit, FitError> {
+    let RunFit {
+        q,
+        degree,
+        settings,
+        ..
+    } = *run;
     let knots = knot_vector(settings.knots, count, degree);
     // Warm parameters come from a fit near this one; where they give an unsound curve, the
     // settings' parameterization (blended as far as needed) may still give a sound one.
@@ -404,7 +409,7 @@ fn start_fit(
     if let Some(u) = warm
         && let Ok(curve) = solve_curve(q, u, degree, &knots, count, settings.smoothing)
     {
-        let sound = stays_near(&curve, q, u, overshoot_slack(q));
+        let sound = run.fairness.accepts(&curve, u);
         let (params, sq_errors) = project_all(&curve, q, u, Some(REPARAM_NEWTON_STEPS));
         let fit = PieceFit {
             curve,
@@ -420,7 +425,7 @@ fn start_fit(
         }
         unsound_warm = Some(fit);
     }
-    let (curve, u0, blend, sound) = first_fit(q, settings, &knots, degree, count)?;
+    let (curve, u0, blend, sound) = first_fit(run, &knots, count)?;
     if !sound && let Some(fit) = unsound_warm {
         return Ok(fit);
     }
@@ -448,16 +453,14 @@ const OVER_RELAXATION: f64 = 1.8;
 /// kept, so the RMS never grows.
 fn refine(
     fit: &mut PieceFit,
-    q: &[Vec2],
-    settings: &FitSettings,
-    diag: f64,
+    run: &RunFit<'_>,
     max_steps: usize,
     min_improvement: f64,
     done: Option<&dyn Fn(&PieceFit) -> bool>,
 ) -> Result<(), FitError> {
+    let q = run.q;
     // Below this the points are interpolated to round-off: nothing left to refine.
-    let floor = (1e-10 * diag).powi(2) * q.len() as f64;
-    let degree = fit.curve.degree();
+    let floor = (1e-10 * run.diag).powi(2) * q.len() as f64;
     let count = fit.curve.control().len();
     let (a, b) = fit.curve.domain();
     let mut omega = OVER_RELAXATION;
@@ -484,16 +487,16 @@ fn refine(
         let curve = solve_curve(
             q,
             &next,
-            degree,
+            run.degree,
             fit.curve.knots(),
             count,
-            settings.smoothing,
+            run.settings.smoothing,
         )?;
         let (params, sq_errors) = project_all(&curve, q, &next, Some(REPARAM_NEWTON_STEPS));
         let new: f64 = sq_errors.iter().sum();
         // Compare RMS values (square roots of the sums).
         let improvement = 1.0 - (new / old).sqrt();
-        if new < old && stays_near(&curve, q, &params, overshoot_slack(q)) {
+        if new < old && run.fairness.accepts(&curve, &params) {
             fit.curve = curve;
             fit.fitted_at = next;
             fit.params = params;
@@ -511,22 +514,15 @@ fn refine(
 }
 
 /// Refines a fit through all its reparameterization steps and measures its final errors.
-fn complete(
-    fit: &mut PieceFit,
-    q: &[Vec2],
-    settings: &FitSettings,
-    diag: f64,
-) -> Result<(), FitError> {
+fn complete(fit: &mut PieceFit, run: &RunFit<'_>) -> Result<(), FitError> {
     refine(
         fit,
-        q,
-        settings,
-        diag,
-        settings.reparam_iterations,
+        run,
+        run.settings.reparam_iterations,
         REPARAM_MIN_IMPROVEMENT,
         None,
     )?;
-    finish(fit, q);
+    finish(fit, run.q);
     Ok(())
 }
 
@@ -571,7 +567,7 @@ fn fallback(
     label: &str,
     notes: &mut Vec<String>,
 ) -> Result<PieceFit, FitError> {
-    let target = run.target;
+    let target = run.settings.tolerance * run.diag;
     if let Some(mut exact) = interpolant.clone().filter(|f| f.sound) {
         notes.push(format!(
             "{label}no smoothed fit meets the tolerance: the points are interpolated"
@@ -600,9 +596,13 @@ fn fallback(
             smoothing,
             ..*run.settings
         };
+        let lighter = RunFit {
+            settings: &lighter,
+            ..*run
+        };
         let count = best.curve.control().len();
-        let mut f = start_fit(run.q, run.degree, count, &lighter, Some(&best.params))?;
-        complete(&mut f, run.q, &lighter, run.diag)?;
+        let mut f = start_fit(&lighter, count, Some(&best.params))?;
+        complete(&mut f, &lighter)?;
         if f.max_error() < best.max_error() {
             best = f;
         }
@@ -626,13 +626,15 @@ fn fallback(
 /// How many times the fallback divides the smoothing by 10 on its way to interpolation.
 const SMOOTHING_STEPS_DOWN: usize = 3;
 
-/// What [`fallback`] needs of the run being fitted.
+/// One run of points being fitted, with what every curve tried for it is checked against.
+#[derive(Clone, Copy)]
 struct RunFit<'a> {
     q: &'a [Vec2],
     degree: usize,
     settings: &'a FitSettings,
+    /// The section's bounding-box diagonal, which tolerances are relative to.
     diag: f64,
-    target: f64,
+    fairness: &'a Fairness,
 }
 
 /// The note of a fit that meets the tolerance only with a curve that fails a fairness check.
@@ -663,6 +665,7 @@ fn fit_run(
     }
     let min_count = degree + 1;
     let full = settings.reparam_iterations;
+    let fairness = Fairness::of(q);
     match settings.control_points {
         ControlPoints::Count(k) => {
             let mut count = k;
@@ -680,11 +683,25 @@ fn fit_run(
                 degree = lowered;
                 count = count.max(2);
             }
-            let mut fit = start_fit(q, degree, count, settings, None)?;
-            complete(&mut fit, q, settings, diag)?;
+            let run = RunFit {
+                q,
+                degree,
+                settings,
+                diag,
+                fairness: &fairness,
+            };
+            let mut fit = start_fit(&run, count, None)?;
+            complete(&mut fit, &run)?;
             Ok(fit)
         }
         ControlPoints::Auto => {
+            let run = RunFit {
+                q,
+                degree,
+                settings,
+                diag,
+                fairness: &fairness,
+            };
             let target = settings.tolerance * diag;
             // Hydrostatics need the area more than any single point: a candidate must also
             // keep the area of the interpolating curve to `tolerance` (relative). With many
@@ -700,7 +717,11 @@ fn fit_run(
             } else {
                 0.1 * target
             };
-            let reference = start_fit(q, degree, reference_count, &interpolating, None)
+            let interpolating = RunFit {
+                settings: &interpolating,
+                ..run
+            };
+            let reference = start_fit(&interpolating, reference_count, None)
                 .ok()
                 .filter(|f| f.max_error() <= reference_error);
             // An interpolant that rings or loops is no reference for the area.
@@ -724,12 +745,10 @@ fn fit_run(
             // The sound candidate closest to the points, for when none meets the tolerance.
             let mut closest: Option<PieceFit> = None;
             let mut candidate = |count: usize| -> Result<PieceFit, FitError> {
-                let mut fit = start_fit(q, degree, count, settings, warm.as_deref())?;
+                let mut fit = start_fit(&run, count, warm.as_deref())?;
                 refine(
                     &mut fit,
-                    q,
-                    settings,
-                    diag,
+                    &run,
                     full.min(SEARCH_MAX_STEPS),
                     SEARCH_MIN_IMPROVEMENT,
                     Some(&passes),
@@ -774,22 +793,15 @@ fn fit_run(
             // The last refinement can move the curve off a criterion it met during the
             // search: then one more control point.
             loop {
-                complete(&mut fit, q, settings, diag)?;
+                complete(&mut fit, &run)?;
                 let count = fit.curve.control().len();
                 if passes(&fit) {
                     return Ok(fit);
                 }
                 if count >= points {
-                    let run = RunFit {
-                        q,
-                        degree,
-                        settings,
-                        diag,
-                        target,
-                    };
                     return fallback(&run, fit, interpolant, closest, label, notes);
                 }
-                fit = start_fit(q, degree, count + 1, settings, Some(&fit.params))?;
+                fit = start_fit(&run, count + 1, Some(&fit.params))?;
             }
         }
     }
