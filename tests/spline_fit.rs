@@ -155,20 +155,12 @@ fn reported_area_and_length_match_the_curve() {
 
 #[test]
 fn default_fits_keep_the_area() {
-    // The target is 0.05 %. The quarter circle sampled at equal waterlines misses it: its
-    // keel is horizontal while the first offset lies 2.2 m out, and uniform knots cannot
-    // follow that (see the README's fit comparison).
     for case in shapes::peer_cases() {
         let f = fit_section(&case.points, &case.knuckles, &FitSettings::default()).unwrap();
         let err = 100.0 * rel(f.area, case.area);
-        let bound = if case.name == "quarter_circle_wl" {
-            0.08
-        } else {
-            0.05
-        };
         assert!(
-            err <= bound,
-            "{}: area error {err:.3e} % (bound {bound} %), {} control points",
+            err <= 0.05,
+            "{}: area error {err:.3e} % (target 0.05 %), {} control points",
             case.name,
             f.section.pieces()[0].control().len()
         );
@@ -186,18 +178,17 @@ fn default_fits_keep_the_area() {
 fn interpolation_is_at_least_as_accurate_as_the_median_peer() {
     // |area error| in % of scipy splprep s=0, geomdl and Open CASCADE interpolation
     // (shared/peers/reference-results.jsonl); the median of the three.
-    // The box with bilge radius is the exception, held to 0.06 %: its curvature jumps at the
-    // tangent points, and a uniform-knot interpolant rings there, where the peers' knots
-    // follow the points (the README's fit comparison says more).
     let median_peer = [
         ("wigley", 8.18e-5),
         ("quarter_circle", 6.40e-5),
-        ("box_bilge", 6e-2),
+        ("quarter_circle_wl", 1.02e-2),
+        ("box_bilge", 1.07e-2),
         ("deadrise_chine", 2.71e-1),
         ("steep_60", 8.51e-5),
         ("steep_80", 1.58e-3),
         ("flared_bow", 4.86e-3),
     ];
+    assert_eq!(median_peer.len(), shapes::peer_cases().len());
     for (name, peer) in median_peer {
         let case = shapes::peer_cases()
             .into_iter()
@@ -215,6 +206,33 @@ fn interpolation_is_at_least_as_accurate_as_the_median_peer() {
             f.max_error
         );
     }
+}
+
+#[test]
+fn unevenly_spaced_points_get_the_interpolant_of_least_curvature_variation() {
+    // Equal waterlines leave the quarter circle's keel 2.2 m from its first offset: uniform
+    // knots cannot take centripetal parameters there, and the fairest interpolant stands in.
+    let case = shapes::peer_cases()
+        .into_iter()
+        .find(|c| c.name == "quarter_circle_wl")
+        .unwrap();
+    let f = fit_section(&case.points, &case.knuckles, &interp(&case)).unwrap();
+    assert!(
+        f.notes
+            .iter()
+            .any(|n| n.contains("least curvature variation")),
+        "notes: {:?}",
+        f.notes
+    );
+    let err = rel(f.area, case.area);
+    assert!(err < 1e-5, "area error {err:.3e} (relative)");
+    // Evenly spaced points keep their parameters.
+    let even = shapes::peer_cases()
+        .into_iter()
+        .find(|c| c.name == "quarter_circle")
+        .unwrap();
+    let f = fit_section(&even.points, &even.knuckles, &interp(&even)).unwrap();
+    assert!(f.notes.is_empty(), "notes: {:?}", f.notes);
 }
 
 #[test]
@@ -315,12 +333,15 @@ fn the_same_hull_in_mm_gives_the_same_curve_scaled() {
             "{}",
             case.name
         );
+        // Round-off differs between the two; the iterations (closest points, and the least
+        // curvature variation of an interpolant) carry it to about 1e-9 of the size.
+        let size_mm = hullfit::spline::fit::bbox_diagonal(&mm);
         for (pa, pb) in a.section.pieces().iter().zip(b.section.pieces()) {
             assert_eq!(pa.control().len(), pb.control().len(), "{}", case.name);
             for (ca, cb) in pa.control().iter().zip(pb.control()) {
                 for k in 0..2 {
                     assert!(
-                        (ca[k] * 1e3 - cb[k]).abs() < 1e-7 * (1.0 + cb[k].abs()),
+                        (ca[k] * 1e3 - cb[k]).abs() < 1e-8 * size_mm,
                         "{}: {ca:?} m vs {cb:?} mm",
                         case.name
                     );

@@ -50,11 +50,11 @@ pub fn basis_funs(span: usize, u: f64, p: usize, knots: &[f64]) -> SpanBasis {
     out
 }
 
-/// The non-zero basis functions and their first `nd` derivatives (nd ≤ 2) at u (A2.3).
+/// The non-zero basis functions and their first `nd` derivatives (nd ≤ 3) at u (A2.3).
 /// Row k holds the k-th derivatives of N_{span−p..=span}.
-pub fn ders_basis_funs(span: usize, u: f64, p: usize, nd: usize, knots: &[f64]) -> [SpanBasis; 3] {
+pub fn ders_basis_funs(span: usize, u: f64, p: usize, nd: usize, knots: &[f64]) -> [SpanBasis; 4] {
     const M: usize = MAX_DEGREE + 1;
-    let nd = nd.min(2);
+    let nd = nd.min(3);
     let mut ndu = [[0.0; M]; M];
     let mut left = [0.0; M];
     let mut right = [0.0; M];
@@ -76,7 +76,7 @@ pub fn ders_basis_funs(span: usize, u: f64, p: usize, nd: usize, knots: &[f64]) 
         }
         ndu[j][j] = saved;
     }
-    let mut ders = [[0.0; M]; 3];
+    let mut ders = [[0.0; M]; 4];
     for j in 0..=p {
         ders[0][j] = ndu[j][p];
     }
@@ -171,7 +171,9 @@ mod tests {
                 let u = k as f64 / 40.0 + 0.003;
                 let span = find_span(n, p, u, &knots);
                 let h = 1e-6;
-                let d = ders_basis_funs(span, u, p, 2, &knots);
+                let d = ders_basis_funs(span, u, p, 3, &knots);
+                let d_lo = ders_basis_funs(span, u - h, p, 2, &knots);
+                let d_hi = ders_basis_funs(span, u + h, p, 2, &knots);
                 let lo = basis_funs(span, u - h, p, &knots);
                 let hi = basis_funs(span, u + h, p, &knots);
                 let mid = basis_funs(span, u, p, &knots);
@@ -191,6 +193,12 @@ mod tests {
                             d[2][r]
                         );
                     }
+                    let fd3 = (d_hi[2][r] - d_lo[2][r]) / (2.0 * h);
+                    assert!(
+                        (d[3][r] - fd3).abs() < 1e-5 * (1.0 + fd3.abs()),
+                        "p = {p}, u = {u}, r = {r}: N''' = {} vs FD {fd3}",
+                        d[3][r]
+                    );
                 }
             }
         }

@@ -8,6 +8,7 @@
 //! hull's length unit, so μ needs no unit conversion: a hull in mm gives the curve of the same
 //! hull in m, scaled by 1000.
 
+mod fairest;
 mod fairness;
 mod kkt;
 mod project;
@@ -18,6 +19,7 @@ use super::FitError;
 use super::basis::MAX_DEGREE;
 use super::curve::{BSpline, Vec2};
 use super::section::Section;
+use fairest::least_variation;
 use fairness::Fairness;
 use kkt::{knot_vector, solve_curve, well_supported};
 use project::{REPARAM_NEWTON_STEPS, project_all};
@@ -290,16 +292,35 @@ fn runs(points: &[Vec2], knuckles: &[usize], diag: f64, notes: &mut Vec<String>)
     out
 }
 
+/// Where the parameters of a fit's first curve came from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Start {
+    /// The settings' parameterization as it is.
+    AsSet,
+    /// The settings' parameterization moved this far (0..=1) towards uniform spacing.
+    Blended(f64),
+    /// An interpolant's parameters of least curvature variation, found from a blend.
+    LeastVariation,
+}
+
+/// An interpolant whose parameters of least curvature variation lower it at least this
+/// much (relative) replaces the blended one: a smaller gain is not worth moving the curve.
+const LEAST_VARIATION_GAIN: f64 = 0.5;
+
 /// The first least-squares curve of a fit: with the settings' parameterization, moved towards
 /// uniform spacing (in quarter steps) only as far as needed for a sound system: every control
 /// point supported by its own point (Schoenberg–Whitney, with a margin) and a curve that
 /// stays near the points' polyline. Unevenly spaced points with uniform knots otherwise
-/// leave knot spans without points. Returns the curve, its parameters and the blend weight used (0 = as set).
+/// leave knot spans without points. An interpolant (as many control points as points, no
+/// smoothing) that needed a blend takes the parameters of least curvature variation
+/// instead where they make it clearly fairer: its shape between the points depends on
+/// nothing else. Returns the curve, its parameters, where they came from and whether the
+/// curve is sound.
 fn first_fit(
     run: &RunFit<'_>,
     knots: &[f64],
     count: usize,
-) -> Result<(BSpline, Vec<f64>, f64, bool), FitError> {
+) -> Result<(BSpline, Vec<f64>, Start, bool), FitError> {
     let RunFit {
         q,
         degree,
@@ -309,31 +330,64 @@ fn first_fit(
     let chosen = initial_params(q, settings.parameterization);
     let uniform = initial_params(q, Parameterization::Uniform);
     let weights: &[f64] = if settings.parameterization == Parameterization::Uniform {
-        &[1.0]
+        &[0.0]
     } else {
         &[0.0, 0.25, 0.5, 0.75, 1.0]
     };
     let mut last_err = FitError::Singular;
-    for &w in weights {
+    for (k, &w) in weights.iter().enumerate() {
+        let last = k + 1 == weights.len();
         let u: Vec<f64> = chosen
             .iter()
             .zip(&uniform)
             .map(|(c, un)| (1.0 - w) * c + w * un)
             .collect();
-        if w < 1.0 && !well_supported(&u, knots, degree, count) {
+        if !last && !well_supported(&u, knots, degree, count) {
             continue;
         }
         match solve_curve(q, &u, degree, knots, count, settings.smoothing) {
             Ok(curve) => {
                 let sound = run.fairness.accepts(&curve, &u);
-                if sound || w >= 1.0 {
-                    return Ok((curve, u, w, sound));
+                if sound || last {
+                    if w > 0.0
+                        && count == q.len()
+                        && settings.smoothing == 0.0
+                        && let Some(fairest) = fairer_interpolant(run, knots, &u)
+                    {
+                        return Ok(fairest);
+                    }
+                    let start = if w > 0.0 {
+                        Start::Blended(w)
+                    } else {
+                        Start::AsSet
+                    };
+                    return Ok((curve, u, start, sound));
                 }
             }
             Err(e) => last_err = e,
         }
     }
     Err(last_err)
+}
+
+/// The interpolant at the parameters of least curvature variation found from `u`, where it
+/// is sound and fairer than the one at `u` by [`LEAST_VARIATION_GAIN`].
+fn fairer_interpolant(
+    run: &RunFit<'_>,
+    knots: &[f64],
+    u: &[f64],
+) -> Option<(BSpline, Vec<f64>, Start, bool)> {
+    let found = least_variation(run.q, run.degree, knots, u)?;
+    if !(found.value <= (1.0 - LEAST_VARIATION_GAIN) * found.initial) {
+        return None;
+    }
+    let curve = solve_curve(run.q, &found.params, run.degree, knots, run.q.len(), 0.0).ok()?;
+    run.fairness.accepts(&curve, &found.params).then_some((
+        curve,
+        found.params,
+        Start::LeastVariation,
+        true,
+    ))
 }
 
 /// Parameters t_j ∈ [0, 1] of the points, d_j = ‖Q_j − Q_{j−1}‖^α.
@@ -375,8 +429,8 @@ struct PieceFit {
     /// Squared distances at those parameters.
     sq_errors: Vec<f64>,
     iterations: usize,
-    /// How far the starting parameters were moved towards uniform spacing (0 = not at all).
-    blend: f64,
+    /// Where the starting parameters came from.
+    start: Start,
     /// Whether the curve passes [`Fairness::accepts`]: no loops, hooks, bulges, ringing or
     /// wiggles between the points.
     sound: bool,
@@ -417,7 +471,7 @@ fn start_fit(run: &RunFit<'_>, count: usize, warm: Option<&[f64]>) -> Result<Pie
             params,
             sq_errors,
             iterations: 0,
-            blend: 0.0,
+            start: Start::AsSet,
             sound,
         };
         if sound {
@@ -425,7 +479,7 @@ fn start_fit(run: &RunFit<'_>, count: usize, warm: Option<&[f64]>) -> Result<Pie
         }
         unsound_warm = Some(fit);
     }
-    let (curve, u0, blend, sound) = first_fit(run, &knots, count)?;
+    let (curve, u0, start, sound) = first_fit(run, &knots, count)?;
     if !sound && let Some(fit) = unsound_warm {
         return Ok(fit);
     }
@@ -436,7 +490,7 @@ fn start_fit(run: &RunFit<'_>, count: usize, warm: Option<&[f64]>) -> Result<Pie
         params,
         sq_errors,
         iterations: 0,
-        blend,
+        start,
         sound,
     })
 }
@@ -864,12 +918,16 @@ pub fn fit_section(
             String::new()
         };
         let fit = fit_run(&run.points, settings, diag, &label, &mut notes)?;
-        if fit.blend > 0.0 {
-            notes.push(format!(
-                "{label}{} parameters moved {:.0} % towards uniform spacing: the points are too unevenly spaced for uniform knots",
-                settings.parameterization.as_str(),
-                100.0 * fit.blend
-            ));
+        let parameterization = settings.parameterization.as_str();
+        match fit.start {
+            Start::AsSet => {}
+            Start::Blended(w) => notes.push(format!(
+                "{label}{parameterization} parameters moved {:.0} % towards uniform spacing: the points are too unevenly spaced for uniform knots",
+                100.0 * w
+            )),
+            Start::LeastVariation => notes.push(format!(
+                "{label}the points are too unevenly spaced for {parameterization} parameters with uniform knots: the interpolant takes the parameters of least curvature variation"
+            )),
         }
         iterations = iterations.max(fit.iterations);
         let (a, b) = fit.curve.domain();
