@@ -30,6 +30,10 @@ const MAX_STEPS: usize = 40;
 /// The optimisation stops when a step lowers V by less than this (relative).
 const MIN_DECREASE: f64 = 1e-4;
 
+/// The most points whose interpolant gets its parameters chosen: the Jacobian is dense in
+/// the points, and densely sampled sections depend little on their parameters.
+const MAX_POINTS: usize = 64;
+
 /// The smallest gap between neighbouring parameters, relative to the domain.
 const MIN_GAP: f64 = 1e-6;
 
@@ -58,14 +62,15 @@ struct Problem<'a> {
 
 /// The curvature variation of the interpolant at `u0`, and the parameters that lower it
 /// most, found from `u0` (the first and last parameters stay). `None` where the
-/// interpolation system at `u0` is singular or the degree is below 2 (no curvature).
+/// interpolation system at `u0` is singular, the degree is below 2 (no curvature) or there
+/// are more than [`MAX_POINTS`] points.
 pub(super) fn least_variation(
     q: &[Vec2],
     degree: usize,
     knots: &[f64],
     u0: &[f64],
 ) -> Option<LeastVariation> {
-    if degree < 2 || q.len() < 3 || u0.len() != q.len() {
+    if degree < 2 || q.len() < 3 || q.len() > MAX_POINTS || u0.len() != q.len() {
         return None;
     }
     // The parameters depend on the shape alone: working on the points scaled to a unit box
