@@ -570,3 +570,34 @@ fn resampled_segments_are_equal_to_1e_9_on_every_peer_fit() {
         }
     }
 }
+
+#[test]
+fn a_dense_noisy_station_is_fitted_up_to_interpolation() {
+    // 800 points scattered ±6 mm about a quarter circle: no smoothed curve meets the
+    // tolerance (3.5 mm), so the search runs up to one control point per point. The banded
+    // solve keeps that to milliseconds (the dense one took seconds).
+    let mut seed = 12345u64;
+    let mut noise = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.012
+    };
+    let points: Vec<Vec2> = (0..800)
+        .map(|k| {
+            let t = std::f64::consts::FRAC_PI_2 * k as f64 / 799.0;
+            let r = if k == 0 || k == 799 {
+                5.0
+            } else {
+                5.0 + noise()
+            };
+            [r * t.sin(), 5.0 - r * t.cos()]
+        })
+        .collect();
+    let f = fit_section(&points, &[], &FitSettings::default()).unwrap();
+    let count = f.section.pieces()[0].control().len();
+    assert!(count > 100, "{count} control points");
+    assert!(f.rms.is_finite() && f.area.is_finite());
+    let tol = 5e-4 * hullfit::spline::fit::bbox_diagonal(&points);
+    assert!(f.max_error <= tol, "max error {} vs {tol}", f.max_error);
+}
