@@ -47,6 +47,7 @@ struct Node {
 /// The interpolant at one set of parameters: its control points, A⁻¹ and V's residuals.
 struct Evaluation {
     control: Vec<Vec2>,
+    /// A⁻¹, whose columns are the control points' sensitivities to the rows of A.
     inverse: DMatrix<f64>,
     residuals: DVector<f64>,
     value: f64,
@@ -190,18 +191,14 @@ impl<'a> Problem<'a> {
         if !(lo > MIN_PIVOT_RATIO * hi) {
             return None;
         }
-        // The columns of A⁻¹ are the control points' sensitivities to the rows of A.
-        let inverse = lu.try_inverse()?;
+        let rhs = DMatrix::from_fn(count, 2, |j, a| self.q[j][a]);
+        let solution = lu.solve(&rhs)?;
         let control: Vec<Vec2> = (0..count)
-            .map(|i| {
-                (0..count).fold([0.0, 0.0], |acc, j| {
-                    [
-                        acc[0] + inverse[(i, j)] * self.q[j][0],
-                        acc[1] + inverse[(i, j)] * self.q[j][1],
-                    ]
-                })
-            })
+            .map(|i| [solution[(i, 0)], solution[(i, 1)]])
             .collect();
+        // The Jacobian needs every column of A⁻¹ (∂P/∂u_j = −A⁻¹e_j C′(u_j)): solves of the
+        // same factorisation against the unit vectors.
+        let inverse = lu.solve(&DMatrix::identity(count, count))?;
         let residuals = DVector::from_iterator(
             self.nodes.len(),
             self.nodes
