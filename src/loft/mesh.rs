@@ -138,7 +138,8 @@ impl Mesh {
     /// Checks that the mesh is closed and consistently oriented: valid indices, no
     /// repeated corner, and every directed edge a → b occurs exactly once with b → a
     /// occurring exactly once as well (every edge shared by exactly two triangles, wound
-    /// oppositely).
+    /// oppositely). The one exception is an edge in the centre plane (y = 0 at both ends)
+    /// where the two sides of the hull touch: there a → b and b → a occur equally often.
     pub fn check_closed(&self) -> Result<(), MeshDefect> {
         let count = self.vertices.len();
         let mut edges: Vec<u64> = Vec::with_capacity(3 * self.triangles.len());
@@ -162,18 +163,27 @@ impl Mesh {
             }
         }
         edges.sort_unstable();
+        let on_centreline = |v: u32| self.vertices[v as usize][1] == 0.0;
         for run in edges.chunk_by(|x, y| x == y) {
             let e = run[0];
             let (a, b) = ((e >> 32) as u32, e as u32);
-            if run.len() > 1 {
+            let reverse = ((b as u64) << 32) | a as u64;
+            let opposite =
+                edges.partition_point(|&x| x <= reverse) - edges.partition_point(|&x| x < reverse);
+            // Where a section touches the centre plane between points off it, next to a
+            // station whose point there lies on the plane too, the starboard and port sheets
+            // meet along an edge in that plane: two triangle pairs, each wound oppositely.
+            // The surface is still closed (volume and orientation hold); anything else
+            // repeated is a defect.
+            let seam = on_centreline(a) && on_centreline(b) && opposite == run.len();
+            if run.len() > 1 && !seam {
                 return Err(MeshDefect::Repeated {
                     a,
                     b,
                     count: run.len(),
                 });
             }
-            let reverse = ((b as u64) << 32) | a as u64;
-            if edges.binary_search(&reverse).is_err() {
+            if opposite == 0 {
                 return Err(MeshDefect::Open { a, b });
             }
         }
@@ -386,6 +396,45 @@ mod tests {
         );
         // The apex cone's centroid is 3/4 of the way from the apex to the cut.
         assert!((cl.centroid[2] - 0.75).abs() < 1e-14, "{:?}", cl.centroid);
+    }
+
+    /// Two tetrahedra, one on each side of the plane `y = y0`, that share the edge from
+    /// (0, y0, 0) to (1, y0, 0) and nothing else.
+    fn touching_tetrahedra(y0: f64) -> Mesh {
+        let mut m = Mesh {
+            vertices: vec![[0.0, y0, 0.0], [1.0, y0, 0.0]],
+            triangles: Vec::new(),
+        };
+        for side in [1.0, -1.0] {
+            let base = m.vertices.len() as u32;
+            m.vertices.push([0.5, y0 + side, 0.0]);
+            m.vertices.push([0.5, y0 + 0.5 * side, 1.0]);
+            let (c, d) = (base, base + 1);
+            let mut tet = Mesh {
+                vertices: m.vertices.clone(),
+                triangles: vec![[0, c, 1], [0, d, c], [0, 1, d], [1, c, d]],
+            };
+            if tet.volume() < 0.0 {
+                for t in &mut tet.triangles {
+                    t.swap(1, 2);
+                }
+            }
+            m.triangles.extend(tet.triangles);
+        }
+        m
+    }
+
+    #[test]
+    fn sides_touching_in_the_centre_plane_are_closed_and_elsewhere_repeated() {
+        let m = touching_tetrahedra(0.0);
+        m.check_closed().unwrap();
+        assert!(m.volume() > 0.0);
+        let m = touching_tetrahedra(0.5);
+        assert!(
+            matches!(m.check_closed(), Err(MeshDefect::Repeated { count: 2, .. })),
+            "{:?}",
+            m.check_closed()
+        );
     }
 
     #[test]
