@@ -10,6 +10,14 @@ fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
 
+/// The peer case of that name.
+fn peer_case(name: &str) -> AnalyticSection {
+    shapes::peer_cases()
+        .into_iter()
+        .find(|c| c.name == name)
+        .unwrap_or_else(|| panic!("no peer case {name}"))
+}
+
 fn interp(case: &AnalyticSection) -> FitSettings {
     FitSettings {
         control_points: ControlPoints::Count(case.points.len()),
@@ -190,10 +198,7 @@ fn interpolation_is_at_least_as_accurate_as_the_median_peer() {
     ];
     assert_eq!(median_peer.len(), shapes::peer_cases().len());
     for (name, peer) in median_peer {
-        let case = shapes::peer_cases()
-            .into_iter()
-            .find(|c| c.name == name)
-            .unwrap();
+        let case = peer_case(name);
         let f = fit_section(&case.points, &case.knuckles, &interp(&case)).unwrap();
         let err = 100.0 * rel(f.area, case.area);
         assert!(
@@ -212,10 +217,7 @@ fn interpolation_is_at_least_as_accurate_as_the_median_peer() {
 fn unevenly_spaced_points_get_the_interpolant_of_least_curvature_variation() {
     // Equal waterlines leave the quarter circle's keel 2.2 m from its first offset: uniform
     // knots cannot take centripetal parameters there, and the fairest interpolant stands in.
-    let case = shapes::peer_cases()
-        .into_iter()
-        .find(|c| c.name == "quarter_circle_wl")
-        .unwrap();
+    let case = peer_case("quarter_circle_wl");
     let f = fit_section(&case.points, &case.knuckles, &interp(&case)).unwrap();
     assert!(
         f.notes
@@ -227,10 +229,7 @@ fn unevenly_spaced_points_get_the_interpolant_of_least_curvature_variation() {
     let err = rel(f.area, case.area);
     assert!(err < 1e-5, "area error {err:.3e} (relative)");
     // Evenly spaced points keep their parameters.
-    let even = shapes::peer_cases()
-        .into_iter()
-        .find(|c| c.name == "quarter_circle")
-        .unwrap();
+    let even = peer_case("quarter_circle");
     let f = fit_section(&even.points, &even.knuckles, &interp(&even)).unwrap();
     assert!(f.notes.is_empty(), "notes: {:?}", f.notes);
 }

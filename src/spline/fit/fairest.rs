@@ -10,13 +10,13 @@
 //! control points solve A(u) P = Q, and only row j of A depends on u_j, so
 //! ∂P/∂u_j = −A⁻¹ e_j C′(u_j). The Gauss points stay put because the knots do.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Dyn, LU};
 
 use crate::spline::basis::{self, SpanBasis};
 use crate::spline::curve::Vec2;
 use crate::spline::gauss;
 
-use super::kkt::MIN_PIVOT_RATIO;
+use super::kkt::well_conditioned;
 
 /// Gauss nodes per knot span. V's integrand is rational; six nodes give it to a few digits,
 /// which is all the choice of parameters needs.
@@ -44,12 +44,14 @@ struct Node {
     ders: [SpanBasis; 3],
 }
 
-/// The interpolant at one set of parameters: its control points, A⁻¹ and V's residuals.
+/// The interpolant at one set of parameters: its control points, V's residuals and their
+/// gradients, and the factorisation of A for the Jacobian.
 struct Evaluation {
     control: Vec<Vec2>,
-    /// A⁻¹, whose columns are the control points' sensitivities to the rows of A.
-    inverse: DMatrix<f64>,
+    lu: LU<f64, Dyn, Dyn>,
     residuals: DVector<f64>,
+    /// ∂r_g/∂(C′, C″, C‴) at every Gauss point.
+    gradients: Vec<[Vec2; 3]>,
     value: f64,
 }
 
@@ -91,7 +93,9 @@ pub(super) fn least_variation(
     let mut current = start;
     let mut lambda = 1e-3;
     for _ in 0..MAX_STEPS {
-        let jac = problem.jacobian(&u, &current);
+        let Some(jac) = problem.jacobian(&u, &current) else {
+            break;
+        };
         let jtj = jac.tr_mul(&jac);
         let gradient = jac.tr_mul(&current.residuals);
         let floor = jtj.diagonal().max() * 1e-12;
@@ -184,11 +188,7 @@ impl<'a> Problem<'a> {
             }
         }
         let lu = a.lu();
-        let pivots = lu.u().diagonal();
-        let (lo, hi) = pivots.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
-            (lo.min(v.abs()), hi.max(v.abs()))
-        });
-        if !(lo > MIN_PIVOT_RATIO * hi) {
+        if !well_conditioned(&lu) {
             return None;
         }
         let rhs = DMatrix::from_fn(count, 2, |j, a| self.q[j][a]);
@@ -196,20 +196,19 @@ impl<'a> Problem<'a> {
         let control: Vec<Vec2> = (0..count)
             .map(|i| [solution[(i, 0)], solution[(i, 1)]])
             .collect();
-        // The Jacobian needs every column of A⁻¹ (∂P/∂u_j = −A⁻¹e_j C′(u_j)): solves of the
-        // same factorisation against the unit vectors.
-        let inverse = lu.solve(&DMatrix::identity(count, count))?;
-        let residuals = DVector::from_iterator(
-            self.nodes.len(),
-            self.nodes
-                .iter()
-                .map(|node| residual(self.derivatives(node, &control)).0 * node.sqrt_weight),
-        );
+        let mut residuals = DVector::zeros(self.nodes.len());
+        let mut gradients = Vec::with_capacity(self.nodes.len());
+        for (g, node) in self.nodes.iter().enumerate() {
+            let (r, grad) = residual(self.derivatives(node, &control));
+            residuals[g] = r * node.sqrt_weight;
+            gradients.push(grad);
+        }
         let value = residuals.norm_squared();
         value.is_finite().then_some(Evaluation {
             control,
-            inverse,
+            lu,
             residuals,
+            gradients,
             value,
         })
     }
@@ -228,7 +227,7 @@ impl<'a> Problem<'a> {
     }
 
     /// ∂r_g/∂u_j for the interior parameters j = 1..m−1.
-    fn jacobian(&self, u: &[f64], eval: &Evaluation) -> DMatrix<f64> {
+    fn jacobian(&self, u: &[f64], eval: &Evaluation) -> Option<DMatrix<f64>> {
         let (p, count) = (self.degree, self.q.len());
         let n = count - 1;
         let interior = count - 2;
@@ -244,10 +243,12 @@ impl<'a> Problem<'a> {
                 })
             })
             .collect();
-        let inverse = eval.inverse.as_slice();
+        // Every column of A⁻¹ is needed (∂P/∂u_j = −A⁻¹e_j C′(u_j)): solves of the same
+        // factorisation against the unit vectors.
+        let inverse = eval.lu.solve(&DMatrix::identity(count, count))?;
+        let inverse = inverse.as_slice();
         let mut jac = DMatrix::<f64>::zeros(self.nodes.len(), interior);
-        for (g, node) in self.nodes.iter().enumerate() {
-            let (_, grad) = residual(self.derivatives(node, &eval.control));
+        for (g, (node, grad)) in self.nodes.iter().zip(&eval.gradients).enumerate() {
             let base = node.span - p;
             for (j, t) in tangents.iter().enumerate() {
                 // Column j + 1 of A⁻¹ (column-major), at the span's control points.
@@ -261,7 +262,7 @@ impl<'a> Problem<'a> {
                 jac[(g, j)] = -sum * node.sqrt_weight;
             }
         }
-        jac
+        Some(jac)
     }
 
     /// `u` moved by `step` in its interior, if it stays strictly increasing.
@@ -322,9 +323,13 @@ mod tests {
             .collect()
     }
 
-    fn mapped(t: &[f64], knots: &[f64], degree: usize) -> Vec<f64> {
-        let (a, b) = (knots[degree], knots[t.len()]);
-        t.iter().map(|v| a + (b - a) * v).collect()
+    /// The circle's points, uniform cubic knots, and uniform parameters (the knots' domain
+    /// is [0, 1]).
+    fn circle_start() -> (Vec<Vec2>, Vec<f64>, Vec<f64>) {
+        let q = circle_at_waterlines();
+        let knots = BSpline::uniform_knots(q.len(), 3);
+        let u = super::super::initial_params(&q, super::super::Parameterization::Uniform);
+        (q, knots, u)
     }
 
     #[test]
@@ -350,15 +355,12 @@ mod tests {
 
     #[test]
     fn jacobian_matches_finite_differences() {
-        let q = circle_at_waterlines();
-        let knots = BSpline::uniform_knots(q.len(), 3);
-        let t = super::super::initial_params(&q, super::super::Parameterization::Uniform);
-        let u = mapped(&t, &knots, 3);
+        let (q, knots, u) = circle_start();
         let problem = Problem::new(&q, 3, &knots);
         let eval = problem
             .evaluate(&u)
             .expect("uniform parameters are well supported");
-        let jac = problem.jacobian(&u, &eval);
+        let jac = problem.jacobian(&u, &eval).expect("a regular system");
         let h = 1e-6;
         for j in 1..q.len() - 1 {
             let (mut lo, mut hi) = (u.clone(), u.clone());
@@ -382,10 +384,7 @@ mod tests {
 
     #[test]
     fn least_variation_finds_the_circle_between_sparse_points() {
-        let q = circle_at_waterlines();
-        let knots = BSpline::uniform_knots(q.len(), 3);
-        let t = super::super::initial_params(&q, super::super::Parameterization::Uniform);
-        let u = mapped(&t, &knots, 3);
+        let (q, knots, u) = circle_start();
         let found = least_variation(&q, 3, &knots, &u).expect("a solvable start");
         assert!(
             found.value < 0.05 * found.initial,

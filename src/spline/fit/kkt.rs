@@ -1,7 +1,7 @@
 //! The least-squares system of the fit: the knot vectors, the Schoenberg–Whitney check of
 //! the parameters, and the KKT system with the end constraints, solved by LU.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Dyn, LU};
 
 use crate::spline::FitError;
 use crate::spline::basis::{self, SpanBasis};
@@ -81,64 +81,100 @@ fn solve_kkt_dense(
     mu: f64,
 ) -> Option<Vec<Vec2>> {
     let p = degree;
-    let n = count - 1;
     let size = count + 2;
     let mut kkt = DMatrix::<f64>::zeros(size, size);
+    let atq = assemble(q, u, degree, knots, count, mu, |i, j, v| {
+        kkt[(i, j)] += v;
+        if i != j {
+            kkt[(j, i)] += v;
+        }
+    });
     let mut rhs = DMatrix::<f64>::zeros(size, 2);
+    for (i, v) in atq.iter().enumerate() {
+        rhs[(i, 0)] = v[0];
+        rhs[(i, 1)] = v[1];
+    }
+    let ends = [q[0], q[q.len() - 1]];
+    for (row, ((base, b), qc)) in end_rows(degree, knots, count).iter().zip(ends).enumerate() {
+        let r = count + row;
+        for (k, bk) in b.iter().enumerate().take(p + 1) {
+            kkt[(r, base + k)] = *bk;
+            kkt[(base + k, r)] = *bk;
+        }
+        rhs[(r, 0)] = qc[0];
+        rhs[(r, 1)] = qc[1];
+    }
+    let lu = kkt.lu();
+    if !well_conditioned(&lu) {
+        return None;
+    }
+    let sol = lu.solve(&rhs)?;
+    let ctrl: Vec<Vec2> = (0..count).map(|i| [sol[(i, 0)], sol[(i, 1)]]).collect();
+    ctrl.iter().flatten().all(|v| v.is_finite()).then_some(ctrl)
+}
+
+/// Whether an LU factorisation is far enough from singular to use: near-singular systems
+/// interpolate to a few digits only, with loops between the points. The ratio of the
+/// smallest to the largest pivot, at least [`MIN_PIVOT_RATIO`], is a cheap bound of the
+/// condition.
+pub(super) fn well_conditioned(lu: &LU<f64, Dyn, Dyn>) -> bool {
+    let (lo, hi) = lu
+        .u()
+        .diagonal()
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
+            (lo.min(v.abs()), hi.max(v.abs()))
+        });
+    lo > MIN_PIVOT_RATIO * hi
+}
+
+/// Assembles the normal equations of the fit: calls `add(i, j, v)` for every contribution v
+/// to entry (i, j), i ≥ j, of the symmetric M = AᵀA + μD₂ᵀD₂, and returns AᵀQ.
+fn assemble(
+    q: &[Vec2],
+    u: &[f64],
+    degree: usize,
+    knots: &[f64],
+    count: usize,
+    mu: f64,
+    mut add: impl FnMut(usize, usize, f64),
+) -> Vec<Vec2> {
+    let p = degree;
+    let n = count - 1;
+    let mut atq = vec![[0.0; 2]; count];
     for (&uj, qj) in u.iter().zip(q) {
         let span = basis::find_span(n, p, uj, knots);
         let b = basis::basis_funs(span, uj, p, knots);
         let base = span - p;
         for r in 0..=p {
-            for c in 0..=p {
-                kkt[(base + r, base + c)] += b[r] * b[c];
+            for c in 0..=r {
+                add(base + r, base + c, b[r] * b[c]);
             }
-            rhs[(base + r, 0)] += b[r] * qj[0];
-            rhs[(base + r, 1)] += b[r] * qj[1];
+            atq[base + r][0] += b[r] * qj[0];
+            atq[base + r][1] += b[r] * qj[1];
         }
     }
     if mu > 0.0 {
         const D: [f64; 3] = [1.0, -2.0, 1.0];
         for i in 1..n {
             for (r, dr) in D.iter().enumerate() {
-                for (c, dc) in D.iter().enumerate() {
-                    kkt[(i - 1 + r, i - 1 + c)] += mu * dr * dc;
+                for (c, dc) in D.iter().enumerate().take(r + 1) {
+                    add(i - 1 + r, i - 1 + c, mu * dr * dc);
                 }
             }
         }
     }
-    let (u_min, u_max) = (knots[p], knots[n + 1]);
-    for (row, (uc, qc)) in [(u_min, q[0]), (u_max, q[q.len() - 1])]
-        .into_iter()
-        .enumerate()
-    {
+    atq
+}
+
+/// The rows of the end constraints C P = d: the first index and the basis values at the
+/// domain's ends.
+fn end_rows(degree: usize, knots: &[f64], count: usize) -> [(usize, SpanBasis); 2] {
+    let (p, n) = (degree, count - 1);
+    [knots[p], knots[n + 1]].map(|uc| {
         let span = basis::find_span(n, p, uc, knots);
-        let b = basis::basis_funs(span, uc, p, knots);
-        let r = count + row;
-        for (k, bk) in b.iter().enumerate().take(p + 1) {
-            kkt[(r, span - p + k)] = *bk;
-            kkt[(span - p + k, r)] = *bk;
-        }
-        rhs[(r, 0)] = qc[0];
-        rhs[(r, 1)] = qc[1];
-    }
-    let lu = kkt.lu();
-    // Reject near-singular systems: their solutions interpolate to a few digits only, with
-    // loops between the points. The pivot ratio is a cheap lower bound of the condition.
-    let pivots = lu.u().diagonal();
-    let (lo, hi) = pivots.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
-        (lo.min(v.abs()), hi.max(v.abs()))
-    });
-    if !(lo > MIN_PIVOT_RATIO * hi) {
-        return None;
-    }
-    let sol = lu.solve(&rhs)?;
-    let ctrl: Vec<Vec2> = (0..count).map(|i| [sol[(i, 0)], sol[(i, 1)]]).collect();
-    if ctrl.iter().flatten().all(|v| v.is_finite()) {
-        Some(ctrl)
-    } else {
-        None
-    }
+        (span - p, basis::basis_funs(span, uc, p, knots))
+    })
 }
 
 /// The banded path of [`solve_kkt`]. `None` where M is singular or too badly conditioned
@@ -153,62 +189,26 @@ fn solve_kkt_banded(
     mu: f64,
 ) -> Option<Vec<Vec2>> {
     let p = degree;
-    let n = count - 1;
     let mut m = Band::zeros(count, p.max(2));
-    let mut rhs = vec![[0.0; 2]; count];
-    for (&uj, qj) in u.iter().zip(q) {
-        let span = basis::find_span(n, p, uj, knots);
-        let b = basis::basis_funs(span, uj, p, knots);
-        let base = span - p;
-        for r in 0..=p {
-            for c in 0..=r {
-                m.add(base + r, base + c, b[r] * b[c]);
-            }
-            rhs[base + r][0] += b[r] * qj[0];
-            rhs[base + r][1] += b[r] * qj[1];
-        }
-    }
-    if mu > 0.0 {
-        const D: [f64; 3] = [1.0, -2.0, 1.0];
-        for i in 1..n {
-            for (r, dr) in D.iter().enumerate() {
-                for (c, dc) in D.iter().enumerate().take(r + 1) {
-                    m.add(i - 1 + r, i - 1 + c, mu * dr * dc);
-                }
-            }
-        }
-    }
+    let atq = assemble(q, u, degree, knots, count, mu, |i, j, v| m.add(i, j, v));
     m.cholesky()?;
-    // The end constraints C P = d: their rows are the basis at the domain's ends.
-    let (u_min, u_max) = (knots[p], knots[n + 1]);
-    let rows: Vec<(usize, SpanBasis)> = [u_min, u_max]
-        .into_iter()
-        .map(|uc| {
-            let span = basis::find_span(n, p, uc, knots);
-            (span - p, basis::basis_funs(span, uc, p, knots))
-        })
-        .collect();
+    let rows = end_rows(degree, knots, count);
     let d = [q[0], q[q.len() - 1]];
-    let apply = |x: &[f64], row: &(usize, SpanBasis)| -> f64 {
-        (0..=p).map(|k| row.1[k] * x[row.0 + k]).sum()
+    let apply = |x: &[f64], (base, b): &(usize, SpanBasis)| -> f64 {
+        (0..=p).map(|k| b[k] * x[base + k]).sum()
     };
     // M⁻¹Cᵀ (two columns) and the unconstrained solution M⁻¹AᵀQ (two columns).
-    let ct: Vec<Vec<f64>> = rows
-        .iter()
-        .map(|(base, b)| {
-            let mut col = vec![0.0; count];
-            col[*base..=*base + p].copy_from_slice(&b[..=p]);
-            m.solve(&mut col);
-            col
-        })
-        .collect();
-    let free: Vec<Vec<f64>> = (0..2)
-        .map(|a| {
-            let mut col: Vec<f64> = rhs.iter().map(|r| r[a]).collect();
-            m.solve(&mut col);
-            col
-        })
-        .collect();
+    let ct = rows.map(|(base, b)| {
+        let mut col = vec![0.0; count];
+        col[base..=base + p].copy_from_slice(&b[..=p]);
+        m.solve(&mut col);
+        col
+    });
+    let free = [0, 1].map(|a| {
+        let mut col: Vec<f64> = atq.iter().map(|r| r[a]).collect();
+        m.solve(&mut col);
+        col
+    });
     // S = C M⁻¹ Cᵀ, and S λ = C M⁻¹ AᵀQ − d for each coordinate.
     let s = [
         [apply(&ct[0], &rows[0]), apply(&ct[1], &rows[0])],
@@ -256,8 +256,8 @@ impl Band {
         i * (self.width + 1) + self.width + j - i
     }
 
+    /// Adds v to entry (i, j) of the lower band, j ≤ i.
     fn add(&mut self, i: usize, j: usize, v: f64) {
-        let (i, j) = if i >= j { (i, j) } else { (j, i) };
         let k = self.at(i, j);
         self.rows[k] += v;
     }

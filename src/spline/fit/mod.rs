@@ -349,19 +349,14 @@ fn first_fit(
             Ok(curve) => {
                 let sound = run.fairness.accepts(&curve, &u);
                 if sound || last {
-                    if w > 0.0
-                        && count == q.len()
-                        && settings.smoothing == 0.0
-                        && let Some(fairest) = fairer_interpolant(run, knots, &u)
-                    {
+                    if w == 0.0 {
+                        return Ok((curve, u, Start::AsSet, sound));
+                    }
+                    let interpolating = count == q.len() && settings.smoothing == 0.0;
+                    if interpolating && let Some(fairest) = fairer_interpolant(run, knots, &u) {
                         return Ok(fairest);
                     }
-                    let start = if w > 0.0 {
-                        Start::Blended(w)
-                    } else {
-                        Start::AsSet
-                    };
-                    return Ok((curve, u, start, sound));
+                    return Ok((curve, u, Start::Blended(w), sound));
                 }
             }
             Err(e) => last_err = e,
