@@ -207,6 +207,12 @@ const VARIATION_NODES: usize = 6;
 /// the two segments: the fairness measure that tells which of two curves through the same
 /// points is the fairer.
 pub(super) fn curvature_variation(curve: &BSpline) -> f64 {
+    curvature_variation_until(curve, |_| false)
+}
+
+/// The curvature variation, summed segment by segment until `enough(sum)` holds: every term
+/// is positive, so a sum past a threshold answers "is it below?" without the rest.
+pub(super) fn curvature_variation_until(curve: &BSpline, enough: impl Fn(f64) -> bool) -> f64 {
     let p = curve.degree();
     let (x, w) = gauss::rule(VARIATION_NODES);
     let mut total = 0.0;
@@ -239,6 +245,9 @@ pub(super) fn curvature_variation(curve: &BSpline) -> f64 {
             }
         }
         previous = Some((curvature(1.0), length));
+        if enough(total) {
+            break;
+        }
     }
     total
 }

@@ -316,16 +316,22 @@ impl Dense {
         let a = &mut self.a;
         let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
         for col in 0..n {
-            let pivot = (col..n)
-                .max_by(|&x, &y| a[x * n + col].abs().total_cmp(&a[y * n + col].abs()))
-                .unwrap_or(col);
+            // The last of the largest entries, as `Iterator::max_by` picks it.
+            let mut pivot = col;
+            for r in col + 1..n {
+                if a[r * n + col]
+                    .abs()
+                    .total_cmp(&a[pivot * n + col].abs())
+                    .is_ge()
+                {
+                    pivot = r;
+                }
+            }
             if pivot != col {
-                for j in 0..n {
-                    a.swap(col * n + j, pivot * n + j);
-                }
-                for j in 0..k {
-                    b.swap(col * k + j, pivot * k + j);
-                }
+                let (upper, lower) = a.split_at_mut(pivot * n);
+                upper[col * n..col * n + n].swap_with_slice(&mut lower[..n]);
+                let (upper, lower) = b.split_at_mut(pivot * k);
+                upper[col * k..col * k + k].swap_with_slice(&mut lower[..k]);
             }
             let d = a[col * n + col];
             lo = lo.min(d.abs());
@@ -333,16 +339,22 @@ impl Dense {
             if d == 0.0 {
                 return None;
             }
-            for r in col + 1..n {
-                let f = a[r * n + col] / d;
+            // Rows below the pivot, each minus its multiple of the pivot row: slices, so
+            // that the inner loops run without bounds checks.
+            let (upper, lower) = a.split_at_mut((col + 1) * n);
+            let pivot_row = &upper[col * n + col + 1..col * n + n];
+            let (b_upper, b_lower) = b.split_at_mut((col + 1) * k);
+            let pivot_rhs = &b_upper[col * k..];
+            for (row, rhs) in lower.chunks_exact_mut(n).zip(b_lower.chunks_exact_mut(k)) {
+                let f = row[col] / d;
                 if f == 0.0 {
                     continue;
                 }
-                for j in col + 1..n {
-                    a[r * n + j] -= f * a[col * n + j];
+                for (x, y) in row[col + 1..].iter_mut().zip(pivot_row) {
+                    *x -= f * y;
                 }
-                for j in 0..k {
-                    b[r * k + j] -= f * b[col * k + j];
+                for (x, y) in rhs.iter_mut().zip(pivot_rhs) {
+                    *x -= f * y;
                 }
             }
         }
@@ -350,12 +362,14 @@ impl Dense {
             return None;
         }
         for col in (0..n).rev() {
+            let row = &a[col * n..col * n + n];
+            let (upper, solved) = b.split_at_mut((col + 1) * k);
             for j in 0..k {
-                let mut v = b[col * k + j];
-                for c in col + 1..n {
-                    v -= a[col * n + c] * b[c * k + j];
+                let mut v = upper[col * k + j];
+                for (c, coeff) in row[col + 1..].iter().enumerate() {
+                    v -= coeff * solved[c * k + j];
                 }
-                b[col * k + j] = v / a[col * n + col];
+                upper[col * k + j] = v / row[col];
             }
         }
         Some(())

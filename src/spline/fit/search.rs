@@ -2,7 +2,7 @@
 //! the fewest control points that meet the tolerance, keep the area and are fair, ending in
 //! the shape-preserving interpolant where no smooth fit is fair.
 
-use super::fairness::curvature_variation;
+use super::fairness::{curvature_variation, curvature_variation_until};
 use super::note::FitNote;
 use super::refine::{complete, refine};
 use super::run::{Candidate, Run, Start};
@@ -192,7 +192,17 @@ fn auto_count(
             !r.sound() || (round && curvature_variation(&shape) < curvature_variation(&r.curve))
         });
         if fairer {
-            reference = Some(shape_as_candidate(run, shape));
+            let ringing = reference.as_ref().is_none_or(|r| !r.sound());
+            let shape = shape_as_candidate(run, shape);
+            // A few offsets that no interpolating spline follows fairly (a bulb, the turn
+            // of a bow's flare) are interpolated in the end: a spline with fewer control
+            // points within the tolerance of so few points is all but the interpolant, and
+            // rings as it does (no run of the sample hulls found one). The search would end
+            // at the shape-preserving interpolant anyway, after every count.
+            if ringing && run.q.len() <= SPARSE_POINTS {
+                return Ok(shape);
+            }
+            reference = Some(shape);
         }
     }
     // An interpolant that rings or loops is no reference for the area.
@@ -356,7 +366,9 @@ fn shape_and_roundness(run: &Run<'_>) -> (Option<BSpline>, bool) {
             .windows(2)
             .map(|w| crate::geom::dist(w[0], w[1]))
             .sum();
-        curvature_variation(curve) * length.powi(3) <= ROUND_VARIATION
+        let scale = length.powi(3);
+        let variation = curvature_variation_until(curve, |v| v * scale > ROUND_VARIATION);
+        variation * scale <= ROUND_VARIATION
     });
     (shape, round)
 }
