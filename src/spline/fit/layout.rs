@@ -402,8 +402,15 @@ fn touching_point(c: &[Vec2], d: Vec2) -> Vec2 {
         .map_or(a, |s| [a[0] + s * d[0], a[1] + s * d[1]])
 }
 
+/// The smallest turn of the polyline, in degrees, at the point after a flat's tangent join
+/// (or before one) that says the section goes on bending there: a bilge leaving the flat of
+/// bottom. A chine's panel runs on straight, and its points turn by round-off only.
+const BILGE_TURN_DEGREES: f64 = 3.0;
+
 /// Notes the unmarked interior points where the polyline turns sharply (a chine not marked),
-/// except where a flat meets a curve tangentially by the flat's own direction.
+/// except inside a flat, between two flats, and where a flat meets a curve tangentially and
+/// the curve goes on bending the same way (a tight bilge seen at few waterlines turns the
+/// polyline sharply where it leaves the flat of bottom, and is no chine).
 fn sharp_turns(
     q: &[Vec2],
     pieces: &[Piece],
@@ -412,7 +419,8 @@ fn sharp_turns(
     original: &[usize],
     notes: &mut Vec<FitNote>,
 ) {
-    for i in 1..q.len().saturating_sub(1) {
+    let interior = original.iter().enumerate().take(q.len().saturating_sub(1));
+    for (i, &point) in interior.skip(1) {
         if knuckles.binary_search(&i).is_ok() {
             continue;
         }
@@ -425,17 +433,43 @@ fn sharp_turns(
         if inside_flat || corner_between_flats {
             continue;
         }
-        let (Some(a), Some(b)) = (unit(sub(q[i], q[i - 1])), unit(sub(q[i + 1], q[i]))) else {
+        let Some(angle) = turn_at(q, i) else {
             continue;
         };
-        let degrees = turn(a, b).abs().to_degrees();
-        if degrees > SHARP_TURN_DEGREES {
-            notes.push(FitNote::SharpTurn {
-                point: original[i],
-                degrees,
-            });
+        let degrees = angle.abs().to_degrees();
+        if degrees > SHARP_TURN_DEGREES && !bilge_off_flat(q, pieces, joins, i, angle) {
+            notes.push(FitNote::SharpTurn { point, degrees });
         }
     }
+}
+
+/// The turn of the polyline at interior point i, in radians (None at a repeated point).
+fn turn_at(q: &[Vec2], i: usize) -> Option<f64> {
+    let a = unit(sub(q[i], q[i - 1]))?;
+    let b = unit(sub(q[i + 1], q[i]))?;
+    Some(turn(a, b))
+}
+
+/// Whether point i is where a flat meets a curve by a tangent join, and the polyline's next
+/// turn away from the flat (at i + 1 after a flat, at i − 1 before one) bends the same way as
+/// `angle` by [`BILGE_TURN_DEGREES`] or more.
+fn bilge_off_flat(q: &[Vec2], pieces: &[Piece], joins: &[Join], i: usize, angle: f64) -> bool {
+    let tangent = |k: usize| matches!(joins.get(k), Some(Join::Tangent { .. }));
+    let beyond = pieces.windows(2).enumerate().find_map(|(k, w)| {
+        if !tangent(k) {
+            return None;
+        }
+        if w[0].last == i && w[0].flat.is_some() && w[1].flat.is_none() {
+            (i + 2 < q.len()).then_some(i + 1)
+        } else if w[1].first == i && w[1].flat.is_some() && w[0].flat.is_none() {
+            (i >= 2).then(|| i - 1)
+        } else {
+            None
+        }
+    });
+    beyond
+        .and_then(|j| turn_at(q, j))
+        .is_some_and(|next| next * angle > 0.0 && next.abs().to_degrees() >= BILGE_TURN_DEGREES)
 }
 
 #[cfg(test)]
@@ -498,5 +532,43 @@ mod tests {
         assert_eq!(l.joins[1], Join::Corner, "a knuckle wins");
         let l = layout(&q, &[], &[], false, &mut notes);
         assert_eq!(l.pieces.len(), 1, "detection off");
+    }
+
+    fn sharp_turn_points(notes: &[FitNote]) -> Vec<usize> {
+        notes
+            .iter()
+            .filter_map(|n| match n {
+                FitNote::SharpTurn { point, .. } => Some(*point),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_tight_bilge_off_the_flat_of_bottom_is_no_chine_but_a_nearly_straight_panel_is() {
+        // A fine forebody's flat keel, then an elliptic bilge seen at the classic waterlines:
+        // the polyline turns 69° where it leaves the flat, and goes on turning.
+        let (k, a, depth) = (0.05, 0.6, 9.75);
+        let mut bilge = vec![[0.0, 0.0], [k, 0.0]];
+        for z in [0.4875, 1.625, 3.25, 4.875, 6.5, 8.125, 9.75] {
+            let s: f64 = (depth - z) / depth;
+            bilge.push([k + a * (1.0 - s * s).sqrt(), z]);
+        }
+        let mut notes = Vec::new();
+        let l = layout(&bilge, &[], &[], true, &mut notes);
+        assert!(matches!(l.joins[0], Join::Tangent { .. }), "{:?}", l.joins);
+        assert_eq!(sharp_turn_points(&notes), Vec::<usize>::new(), "{notes:?}");
+        // A flat bottom, then an unmarked chine and a flared side that bends by 2° a point
+        // (not straight enough to be a flat): the turn of 70° at the chine is worth a word,
+        // because the side's points run on all but straight.
+        let mut chine = vec![[0.0, 0.0], [2.0, 0.0]];
+        for degrees in [70.0_f64, 72.0, 74.0] {
+            let [y, z] = chine[chine.len() - 1];
+            let d = degrees.to_radians();
+            chine.push([y + 1.5 * d.cos(), z + 1.5 * d.sin()]);
+        }
+        let mut notes = Vec::new();
+        layout(&chine, &[], &[], true, &mut notes);
+        assert_eq!(sharp_turn_points(&notes), vec![1], "{notes:?}");
     }
 }
