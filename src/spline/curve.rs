@@ -486,20 +486,43 @@ impl BSpline {
     fn extract_segments(&self) -> Vec<Segment> {
         let p = self.degree;
         let n = self.control.len() - 1;
+        let knots = &self.knots;
         let mut out = Vec::with_capacity(n + 1 - p);
-        let mut args = [0.0; MAX_DEGREE];
         for span in p..=n {
-            let (u0, u1) = (self.knots[span], self.knots[span + 1]);
+            let (u0, u1) = (knots[span], knots[span + 1]);
             if u1 <= u0 {
                 continue;
             }
+            // Bézier point i is the blossom at (u0^(p−i), u1^i): p − i levels of de Boor's
+            // algorithm at u0, then i at u1. The levels at u0 are shared: from b_p down to b_0,
+            // one more of them each time, and each point goes on from there at u1.
+            let level = |r: usize, j: usize, t: f64, d: &[Vec2; M]| -> Vec2 {
+                let lo = knots[span - p + j];
+                let hi = knots[span + 1 + j - r];
+                let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
+                [
+                    (1.0 - a) * d[j - 1][0] + a * d[j][0],
+                    (1.0 - a) * d[j - 1][1] + a * d[j][1],
+                ]
+            };
             let mut bez = [[0.0; 2]; M];
-            for (i, b) in bez.iter_mut().enumerate().take(p + 1) {
-                // Bézier point i = blossom(u0^(p−i), u1^i).
-                for (j, a) in args.iter_mut().enumerate().take(p) {
-                    *a = if j < p - i { u0 } else { u1 };
+            let mut at_u0 = [[0.0; 2]; M];
+            at_u0[..=p].copy_from_slice(&self.control[span - p..=span]);
+            for i in (0..=p).rev() {
+                // at_u0 holds level p − i.
+                let from = p - i;
+                if from > 0 {
+                    for j in (from..=p).rev() {
+                        at_u0[j] = level(from, j, u0, &at_u0);
+                    }
                 }
-                *b = self.blossom(span, &args[..p]);
+                let mut d = at_u0;
+                for r in from + 1..=p {
+                    for j in (r..=p).rev() {
+                        d[j] = level(r, j, u1, &d);
+                    }
+                }
+                bez[i] = d[p];
             }
             out.push(Segment::new(u0, u1, bez, p));
         }

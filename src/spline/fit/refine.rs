@@ -52,8 +52,7 @@ pub(super) fn refine(
                 }
             })
             .collect();
-        let knots = fit.curve.knots().to_vec();
-        let curve = solve_curve(&run.problem(&next, &knots, fit.penalty))?;
+        let curve = solve_curve(&run.problem(&next, fit.curve.knots(), fit.penalty))?;
         let (params, sq_errors) =
             nearest_all(&curve, q, &next, Some(REPARAM_NEWTON_STEPS), run.accuracy());
         let new: f64 = sq_errors.iter().sum();
