@@ -37,6 +37,8 @@
 //! with their section (the curve without them would round the corner) but are with their
 //! chine line.
 
+mod across;
+pub(crate) mod cuts;
 pub(crate) mod lines;
 pub(crate) mod section;
 pub(crate) mod typo;
@@ -73,6 +75,8 @@ const MIN_SIGNIFICANCE: f64 = 3.0;
 const SECTION_AGREES: f64 = 0.8;
 /// What the section's disagreement takes away.
 const SECTION_DISAGREES: f64 = 1.5;
+/// What the agreement of a buttock or diagonal (beside the point's own line or cut) adds.
+const CUT_AGREES: f64 = 0.4;
 /// What a typing slip that explains the value adds.
 const SLIP_EXPLAINS: f64 = 1.0;
 /// A slip explains a value only when the fair value's uncertainty is at most this fraction
@@ -164,6 +168,23 @@ pub struct CheckReport {
     pub threshold: f64,
     /// The table's printing resolution (the smallest step of its half-breadths).
     pub resolution: f64,
+    /// The buttocks and diagonals the check cut the sections with.
+    pub cuts: Vec<CutReport>,
+}
+
+/// A buttock or diagonal of the check ([`CheckReport::cuts`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CutReport {
+    /// Its name: "buttock 2.5", "diagonal 1".
+    pub name: String,
+    /// Its point `[y, z]` of ordinate 0: on the baseline for a buttock, on the centreline
+    /// for a diagonal.
+    pub from: [f64; 2],
+    /// Its unit direction `[y, z]` in the body plan.
+    pub direction: [f64; 2],
+    /// The points on no compared longitudinal line that it compared (0 where the table is
+    /// too sparse along it, or no such point owns a crossing).
+    pub checked: usize,
 }
 
 /// One longitudinal line of the table with its fair values: what the editor's plan view of a
@@ -246,6 +267,12 @@ struct Work<'a> {
     cache: Vec<Vec<Option<(Residual, f64)>>>,
     /// The section reference's offset of each point, while its station is unchanged.
     offsets: std::cell::RefCell<Vec<Vec<Option<Option<f64>>>>>,
+    /// The buttocks and diagonals.
+    cuts: Vec<cuts::Cut>,
+    /// Each station's fitted section, while the station is unchanged.
+    fits: std::cell::RefCell<Vec<Option<Option<std::rc::Rc<crate::spline::SectionFit>>>>>,
+    /// Each station's crossings of the cuts, while the station is unchanged.
+    crossings: std::cell::RefCell<Vec<Option<Vec<Option<cuts::Crossing>>>>>,
 }
 
 /// A residual against a line: the point's compared coordinate minus the line's prediction.
@@ -372,6 +399,33 @@ pub fn check_hull(hull: &Hull, settings: &CheckSettings) -> CheckReport {
             report.cleared.push(suspect);
         }
     }
+    // The points no line compares, against the buttocks and diagonals.
+    let seen: Vec<Cell> = report
+        .suspects
+        .iter()
+        .chain(&report.cleared)
+        .map(|s| (s.station, s.point))
+        .collect();
+    let (found, compared, more) = work.cut_suspects(settings, &seen);
+    report.checked += more;
+    for suspect in found {
+        if suspect.confidence >= settings.threshold {
+            report.suspects.push(suspect);
+        } else {
+            report.cleared.push(suspect);
+        }
+    }
+    report.cuts = work
+        .cuts
+        .iter()
+        .zip(&compared)
+        .map(|(c, &n)| CutReport {
+            name: c.describe(),
+            from: c.origin,
+            direction: c.dir,
+            checked: n,
+        })
+        .collect();
     report
         .suspects
         .sort_by(|a, b| b.confidence.total_cmp(&a.confidence));
@@ -467,6 +521,7 @@ impl<'a> Work<'a> {
         let knuckles: Vec<Vec<usize>> = hull.stations.iter().map(|s| s.knuckles.clone()).collect();
         let lines = lines::build(&points, &knuckles, tol);
         let resolution = resolution(hull);
+        let cuts = cuts::plan(&points);
         Work {
             hull,
             points,
@@ -476,6 +531,9 @@ impl<'a> Work<'a> {
             resolution,
             cache: Vec::new(),
             offsets: std::cell::RefCell::new(Vec::new()),
+            cuts,
+            fits: std::cell::RefCell::new(Vec::new()),
+            crossings: std::cell::RefCell::new(Vec::new()),
         }
     }
 
@@ -484,6 +542,12 @@ impl<'a> Work<'a> {
         self.points[i][j] = value;
         if let Some(row) = self.offsets.get_mut().get_mut(i) {
             row.fill(None);
+        }
+        if let Some(c) = self.crossings.get_mut().get_mut(i) {
+            *c = None;
+        }
+        if let Some(f) = self.fits.get_mut().get_mut(i) {
+            *f = None;
         }
     }
 
@@ -957,6 +1021,14 @@ impl<'a> Work<'a> {
                 score -= SECTION_DISAGREES;
             }
         }
+        // The buttocks' and diagonals' opinions: those whose crossing at the station the
+        // point owns.
+        let (cuts_agree, cuts_disagree) = self.cut_opinions(w.cell, distance_vec(value, suggested));
+        if !cuts_agree.is_empty() {
+            score += CUT_AGREES;
+        }
+        agree.extend(cuts_agree);
+        disagree.extend(cuts_disagree);
         // A typing slip of the typed coordinate that lands on the fair value, sharply: the
         // fair value's uncertainty must be small beside the change the slip makes, or some
         // slip would land near any value.
@@ -1173,6 +1245,11 @@ fn same_family(a: LineKind, b: LineKind) -> bool {
         (LineKind::Girth(_), LineKind::Girth(_)) => true,
         (a, b) => a.compares_y() && b.compares_y(),
     }
+}
+
+/// a − b.
+fn distance_vec(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] - b[0], a[1] - b[1]]
 }
 
 fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {

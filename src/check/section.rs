@@ -7,7 +7,7 @@ use crate::spline::Section;
 
 /// The smallest angle (radians) between a section and the cut through the point for the
 /// crossing to locate the point: flatter crossings move too far for a small change of shape.
-const MIN_CROSSING_ANGLE: f64 = 0.35;
+pub(crate) const MIN_CROSSING_ANGLE: f64 = 0.35;
 
 /// How the point is compared with the curve fitted without it.
 #[derive(Debug, Clone, Copy, PartialEq)]
