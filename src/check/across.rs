@@ -9,14 +9,21 @@
 //! prediction, and never below the table's rounding seen along the cut. A cut with fewer
 //! than three such neighbours around a station says nothing there.
 //!
-//! The cuts are references for two kinds of point:
+//! The cuts are consulted only where the point's section is at least [`FLAT_ENOUGH`] from
+//! the vertical (the bottom and the bilge, where waterlines cross it flatly), for two kinds
+//! of point:
 //!
-//! - a point no longitudinal line compares (between two rows of the table, on no waterline,
-//!   or at a line's end) whose station's crossing it owns: the cut is its line. Its fair
+//! - a point on no longitudinal line (between two rows of the table, or in a table whose
+//!   bilge points are spaced along the girth and whose stations differ in layout, so that
+//!   it has no girth line) that owns its station's crossing: the cut is its line. Its fair
 //!   value is the change of its coordinate that most moves it along its normal (y on the
-//!   bilge's side, z on the bottom) which makes its station's crossing fair again, found by
-//!   refitting the station (a secant step); a point whose change does not make the crossing
-//!   fair does not explain it and is left alone.
+//!   bilge's side, z towards the bottom) which makes its station's crossing fair again,
+//!   found by refitting the station (secant steps); a point whose change does not make the
+//!   crossing fair does not explain it and is left alone. The ends of lines stay
+//!   uncompared, as the lines leave them. A crossing also moves unfairly where the hull
+//!   changes shape between stations (where the flat of bottom ends, where the bilge radius
+//!   changes), so such a point needs its section or a second cut to agree before it is
+//!   reported.
 //! - a suspect its line found: each cut whose crossing at the station the point owns agrees
 //!   when it sees the point's offset (the same sign, half to twice the size, beyond 2.5 times
 //!   its noise), and disagrees when it is precise enough to see it and does not.
@@ -35,6 +42,27 @@ use crate::spline::SectionFit;
 
 /// How many stations on each side of a station make a cut's local scale.
 pub(crate) const CUT_WINDOW: usize = 3;
+
+/// The cuts check a point where its section is at least this far (radians) from the
+/// vertical.
+pub(crate) const FLAT_ENOUGH: f64 = 0.35;
+
+/// The most confidence in a point that only its cut sees out of place.
+const ALONE_CONFIDENCE: f64 = 0.3;
+
+/// The most secant steps (refits of the station) that find a cut's fair value of a point.
+const SECANT_STEPS: usize = 3;
+
+/// How many versions of a station's section are kept.
+const KEPT: usize = 4;
+
+/// A version of a station's section: its points, its fit and its crossings of the cuts.
+#[derive(Debug, Clone)]
+pub(crate) struct Kept {
+    points: Vec<[f64; 2]>,
+    fit: Option<Rc<SectionFit>>,
+    crossings: Rc<Vec<Option<Crossing>>>,
+}
 
 /// What a cut says at a station.
 #[derive(Debug, Clone, Copy)]
@@ -84,50 +112,61 @@ impl Work<'_> {
                 let knuckles = &self.hull.stations[i].knuckles;
                 self.cuts
                     .iter()
-                    .map(|c| crossing(&fit, knuckles, c))
+                    .map(|c| crossing(&fit, pts, knuckles, c))
                     .collect()
             }
             None => vec![None; self.cuts.len()],
         }
     }
 
-    /// Station `i`'s fitted section in the working table (cached while the station is
-    /// unchanged).
-    fn fit(&self, i: usize) -> Option<Rc<SectionFit>> {
-        let mut cache = self.fits.borrow_mut();
+    /// Station `i`'s fitted section and its crossings of every cut in the working table.
+    /// The last few versions of each station are kept (the check moves a point to its fair
+    /// value and back, and its suggestion), so that none is fitted twice.
+    fn section(&self, i: usize) -> (Option<Rc<SectionFit>>, Rc<Vec<Option<Crossing>>>) {
+        let mut cache = self.sections.borrow_mut();
         if cache.is_empty() {
-            *cache = vec![None; self.points.len()];
+            *cache = vec![Vec::new(); self.points.len()];
         }
-        cache[i]
-            .get_or_insert_with(|| self.fit_points(i, &self.points[i]).map(Rc::new))
-            .clone()
-    }
-
-    /// Station `i`'s crossing of cut `c` in the working table (cached while the station is
-    /// unchanged).
-    pub(super) fn crossing(&self, i: usize, c: usize) -> Option<Crossing> {
-        {
-            let cache = self.crossings.borrow();
-            if let Some(Some(row)) = cache.get(i) {
-                return row[c];
-            }
+        let pts = &self.points[i];
+        let kept = &mut cache[i];
+        if let Some(k) = kept.iter().position(|e| e.points == *pts) {
+            let e = kept.remove(k);
+            let out = (e.fit.clone(), e.crossings.clone());
+            kept.insert(0, e);
+            return out;
         }
-        let row: Vec<Option<Crossing>> = match self.fit(i) {
+        let fit = self.fit_points(i, pts).map(Rc::new);
+        let crossings: Vec<Option<Crossing>> = match &fit {
             Some(fit) => {
                 let knuckles = &self.hull.stations[i].knuckles;
                 self.cuts
                     .iter()
-                    .map(|c| crossing(&fit, knuckles, c))
+                    .map(|c| crossing(fit, pts, knuckles, c))
                     .collect()
             }
             None => vec![None; self.cuts.len()],
         };
-        let mut cache = self.crossings.borrow_mut();
-        if cache.is_empty() {
-            *cache = vec![None; self.points.len()];
-        }
-        cache[i] = Some(row.clone());
-        row[c]
+        let crossings = Rc::new(crossings);
+        kept.insert(
+            0,
+            Kept {
+                points: pts.clone(),
+                fit: fit.clone(),
+                crossings: crossings.clone(),
+            },
+        );
+        kept.truncate(KEPT);
+        (fit, crossings)
+    }
+
+    /// Station `i`'s fitted section in the working table.
+    fn fit(&self, i: usize) -> Option<Rc<SectionFit>> {
+        self.section(i).0
+    }
+
+    /// Station `i`'s crossing of cut `c` in the working table.
+    pub(super) fn crossing(&self, i: usize, c: usize) -> Option<Crossing> {
+        self.section(i).1[c]
     }
 
     /// The prediction's own error at station `i` along cut `c` (from the stations `from`,
@@ -152,7 +191,13 @@ impl Work<'_> {
             };
             let at = |k: usize| -> Option<f64> {
                 let fit = self.fit(k)?;
-                crossing(&fit, &self.hull.stations[k].knuckles, &parallel).map(|x| x.s)
+                crossing(
+                    &fit,
+                    &self.points[k],
+                    &self.hull.stations[k].knuckles,
+                    &parallel,
+                )
+                .map(|x| x.s)
             };
             let Some(own) = at(i) else {
                 return 0.0;
@@ -261,18 +306,14 @@ impl Work<'_> {
         })
     }
 
-    /// Whether no longitudinal line compares point (i, j).
-    fn unchecked(&self, (i, j): Cell) -> bool {
-        !self.lines.on[i][j]
-            .iter()
-            .any(|&(l, pos)| self.cache[l][pos].is_some())
-    }
-
     /// The cuts that may own the crossing of point (i, j): those passing between its
     /// neighbours (a cheap screen before any section is fitted).
+    /// Only where the section turns at least [`FLAT_ENOUGH`] from the vertical (the bottom
+    /// and the bilge, where waterlines cross it flatly): on a steep side the waterline
+    /// measures the point's offset along the normal itself, and the cuts add nothing.
     fn cuts_near(&self, (i, j): Cell) -> Vec<usize> {
         let pts = &self.points[i];
-        if j == 0 || j + 1 >= pts.len() {
+        if j == 0 || j + 1 >= pts.len() || normal(pts, j)[1].abs() < FLAT_ENOUGH.sin() {
             return Vec::new();
         }
         (0..self.cuts.len())
@@ -342,7 +383,7 @@ impl Work<'_> {
                 let cell = (i, j);
                 if self.hull.stations[i].knuckles.contains(&j)
                     || self.points[i][j][0] <= self.floor
-                    || !self.unchecked(cell)
+                    || !self.lines.on[i][j].is_empty()
                     || skip.contains(&cell)
                 {
                     continue;
@@ -363,12 +404,14 @@ impl Work<'_> {
                 }
                 let mut any = false;
                 for &c in near {
-                    let Some(seen) = self.cut_seen(c, cell.0) else {
+                    // The point must own its station's crossing before the neighbours are
+                    // fitted.
+                    let owns = self
+                        .crossing(cell.0, c)
+                        .is_some_and(|x| x.point.map(|p| p.0) == Some(cell.1));
+                    let Some(seen) = owns.then(|| self.cut_seen(c, cell.0)).flatten() else {
                         continue;
                     };
-                    if seen.crossing.point.map(|p| p.0) != Some(cell.1) {
-                        continue;
-                    }
                     if first {
                         compared[c] += 1;
                         any = true;
@@ -417,16 +460,24 @@ impl Work<'_> {
         };
         // The point moves along its coordinate by what moves it along the normal by the
         // cut's offset; then one secant step on the refitted crossing.
-        let guess = -seen.point_offset() / np[coord];
-        let r1 = after(guess)?;
-        if !((seen.r - r1) * seen.r > 0.0) {
+        // Secant steps on the refitted crossing, from the move along the coordinate that
+        // moves the point along its normal by the cut's offset (and from no move).
+        let (mut a, mut ra) = (0.0, seen.r);
+        let mut b = -seen.point_offset() / np[coord];
+        let mut rb = after(b)?;
+        for _ in 0..SECANT_STEPS {
+            if rb.abs() <= 0.05 * seen.r.abs() || rb == ra {
+                break;
+            }
+            let next = b - rb * (b - a) / (rb - ra);
+            (a, ra) = (b, rb);
+            b = next;
+            rb = after(b)?;
+        }
+        if rb.abs() > 0.3 * seen.r.abs() {
             return None;
         }
-        let step = guess * seen.r / (seen.r - r1);
-        let r2 = after(step)?;
-        if r2.abs() > 0.3 * seen.r.abs() {
-            return None;
-        }
+        let step = b;
         let typed = self.hull.stations[i].points[j];
         let value = pts[j];
         let mut fair = value;
@@ -506,12 +557,19 @@ impl Work<'_> {
                 }
             }
         };
+        // A cut's crossing moves unfairly where the hull changes shape between the stations
+        // (the flat of bottom ending, the bilge's radius changing), which the stations do
+        // not resolve: a point only its cut sees needs its section or another cut to agree.
+        let mut confidence = confidence(score);
+        if agree.len() < 2 {
+            confidence = confidence.min(ALONE_CONFIDENCE);
+        }
         Some(Suspect {
             station: i,
             point: j,
             value: typed,
             suggested,
-            confidence: confidence(score),
+            confidence,
             off: distance(typed, suggested),
             significance: s,
             agree,

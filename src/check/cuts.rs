@@ -143,10 +143,18 @@ pub(crate) struct Crossing {
     pub point: Option<(usize, f64)>,
 }
 
-/// Where the fitted section `fit` of a station (its points' girth parameters in
-/// `fit.params`, knuckles at `knuckles`) crosses `cut` cleanly: once, not at a knuckle and
-/// not at an end, at an angle of at least [`MIN_CROSSING_ANGLE`].
-pub(crate) fn crossing(fit: &SectionFit, knuckles: &[usize], cut: &Cut) -> Option<Crossing> {
+/// Where the fitted section `fit` of a station's `points` (their girth parameters in
+/// `fit.params`, knuckles at `knuckles`) crosses `cut` cleanly: once, not at a knuckle, not
+/// at an end and not on the flat of bottom, at an angle of at least [`MIN_CROSSING_ANGLE`].
+pub(crate) fn crossing(
+    fit: &SectionFit,
+    points: &[[f64; 2]],
+    knuckles: &[usize],
+    cut: &Cut,
+) -> Option<Crossing> {
+    if points.len() != fit.params.len() || points.len() < 2 {
+        return None;
+    }
     let section = &fit.section;
     // The section in the cut's frame: [ordinate, distance]; it crosses where distance = 0.
     let pieces: Vec<BSpline> = section
@@ -193,6 +201,13 @@ pub(crate) fn crossing(fit: &SectionFit, knuckles: &[usize], cut: &Cut) -> Optio
     if (knuckles.contains(&j) && f < AT_KNUCKLE)
         || (knuckles.contains(&(j + 1)) && f > 1.0 - AT_KNUCKLE)
     {
+        return None;
+    }
+    // On the flat of bottom (both points at the keel's height) the cut's ordinate is
+    // trivially fair, and jumps where the flat ends between stations.
+    let keel = points[0][1];
+    let tol = 1e-9 * (points[j][0].abs() + points[j + 1][0].abs() + keel.abs()).max(1.0);
+    if (points[j][1] - keel).abs() <= tol && (points[j + 1][1] - keel).abs() <= tol {
         return None;
     }
     let (near, weight) = if f <= 0.5 { (j, 1.0 - f) } else { (j + 1, f) };
@@ -270,7 +285,7 @@ mod tests {
             .iter()
             .find(|c| c.kind == CutKind::Diagonal(2))
             .unwrap();
-        let c = crossing(&fit(&pts, &[]), &[], diag).expect("a clean crossing");
+        let c = crossing(&fit(&pts, &[]), &pts, &[], diag).expect("a clean crossing");
         let h = std::f64::consts::FRAC_1_SQRT_2;
         let exact = [b - r + r * h, r - r * h];
         let at = diag.at(c.s);
@@ -300,7 +315,7 @@ mod tests {
             origin: [y, 0.0],
             dir: [0.0, 1.0],
         };
-        let c = crossing(&f, &[], &buttock).expect("the bilge crosses y = 9 once");
+        let c = crossing(&f, &pts, &[], &buttock).expect("the bilge crosses y = 9 once");
         let exact = r - (r * r - (y - (b - r)).powi(2)).sqrt();
         assert!(
             (c.s - exact).abs() < 2e-3,
@@ -313,14 +328,14 @@ mod tests {
             origin: [b, 0.0],
             dir: [0.0, 1.0],
         };
-        assert_eq!(crossing(&f, &[], &side), None);
+        assert_eq!(crossing(&f, &pts, &[], &side), None);
         // A waterline-like diagonal through the flat bottom crosses it at 0°: refused.
         let flat = Cut {
             kind: CutKind::Diagonal(9),
             origin: [0.0, 0.0],
             dir: [1.0, 0.0],
         };
-        assert_eq!(crossing(&f, &[], &flat), None);
+        assert_eq!(crossing(&f, &pts, &[], &flat), None);
     }
 
     #[test]
@@ -337,7 +352,7 @@ mod tests {
         };
         let f = fit(&pts, &[2]);
         assert_eq!(
-            crossing(&f, &[2], &diag),
+            crossing(&f, &pts, &[2], &diag),
             None,
             "the diagonal passes the chine (it meets z = 5.5 - y at y = 4.0)"
         );
@@ -346,14 +361,14 @@ mod tests {
             origin: [0.0, 2.75],
             ..diag
         };
-        let c = crossing(&f, &[2], &low).expect("clean");
+        let c = crossing(&f, &pts, &[2], &low).expect("clean");
         let (j, w) = c.point.expect("point 1 owns it");
         assert_eq!(j, 1, "{c:?}");
         // Raising point 1 by 0.1 moves the crossing along the diagonal by about
         // w * 0.1 * n_z / (n · d).
         let mut moved = pts.clone();
         moved[1][1] += 0.1;
-        let c2 = crossing(&fit(&moved, &[2]), &[2], &low).expect("clean");
+        let c2 = crossing(&fit(&moved, &[2]), &moved, &[2], &low).expect("clean");
         let expect = w * 0.1 * c.normal[1] / c.cos;
         assert!(
             (c2.s - c.s - expect).abs() < 0.3 * expect.abs(),

@@ -269,10 +269,8 @@ struct Work<'a> {
     offsets: std::cell::RefCell<Vec<Vec<Option<Option<f64>>>>>,
     /// The buttocks and diagonals.
     cuts: Vec<cuts::Cut>,
-    /// Each station's fitted section, while the station is unchanged.
-    fits: std::cell::RefCell<Vec<Option<Option<std::rc::Rc<crate::spline::SectionFit>>>>>,
-    /// Each station's crossings of the cuts, while the station is unchanged.
-    crossings: std::cell::RefCell<Vec<Option<Vec<Option<cuts::Crossing>>>>>,
+    /// Each station's last fitted sections and their crossings of the cuts.
+    sections: std::cell::RefCell<Vec<Vec<across::Kept>>>,
 }
 
 /// A residual against a line: the point's compared coordinate minus the line's prediction.
@@ -532,8 +530,7 @@ impl<'a> Work<'a> {
             cache: Vec::new(),
             offsets: std::cell::RefCell::new(Vec::new()),
             cuts,
-            fits: std::cell::RefCell::new(Vec::new()),
-            crossings: std::cell::RefCell::new(Vec::new()),
+            sections: std::cell::RefCell::new(Vec::new()),
         }
     }
 
@@ -542,12 +539,6 @@ impl<'a> Work<'a> {
         self.points[i][j] = value;
         if let Some(row) = self.offsets.get_mut().get_mut(i) {
             row.fill(None);
-        }
-        if let Some(c) = self.crossings.get_mut().get_mut(i) {
-            *c = None;
-        }
-        if let Some(f) = self.fits.get_mut().get_mut(i) {
-            *f = None;
         }
     }
 
