@@ -22,8 +22,8 @@
 //!   crossing fair does not explain it and is left alone. The ends of lines stay
 //!   uncompared, as the lines leave them. A crossing also moves unfairly where the hull
 //!   changes shape between stations (where the flat of bottom ends, where the bilge radius
-//!   changes), so such a point needs its section or a second cut to agree before it is
-//!   reported.
+//!   changes), which the neighbouring cuts see alike, so such a point needs its section to
+//!   agree before it is reported.
 //! - a suspect its line found: each cut whose crossing at the station the point owns agrees
 //!   when it sees the point's offset (the same sign, half to twice the size, beyond 2.5 times
 //!   its noise), and disagrees when it is precise enough to see it and does not.
@@ -47,7 +47,7 @@ pub(crate) const CUT_WINDOW: usize = 3;
 /// vertical.
 pub(crate) const FLAT_ENOUGH: f64 = 0.35;
 
-/// The most confidence in a point that only its cut sees out of place.
+/// The most confidence in a point that its cuts see out of place and its section does not.
 const ALONE_CONFIDENCE: f64 = 0.3;
 
 /// The most secant steps (refits of the station) that find a cut's fair value of a point.
@@ -559,9 +559,10 @@ impl Work<'_> {
         };
         // A cut's crossing moves unfairly where the hull changes shape between the stations
         // (the flat of bottom ending, the bilge's radius changing), which the stations do
-        // not resolve: a point only its cut sees needs its section or another cut to agree.
+        // not resolve, and neighbouring cuts see the same shape: a point that no line
+        // compares needs its section to agree.
         let mut confidence = confidence(score);
-        if agree.len() < 2 {
+        if !agree.iter().any(|a| a == "section") {
             confidence = confidence.min(ALONE_CONFIDENCE);
         }
         Some(Suspect {

@@ -29,9 +29,10 @@ use crate::spline::{BSpline, Section, SectionFit};
 pub(crate) const BUTTOCKS: [f64; 3] = [0.25, 0.5, 0.75];
 
 /// The diagonals' heights on the centreline above the lowest point of the table, as
-/// fractions of b. From there they run down and outboard at 45°: the one from b meets a
-/// round bilge of any radius at its 45° point, normal to it.
-pub(crate) const DIAGONALS: [f64; 3] = [0.7, 1.0, 1.3];
+/// fractions of b, every tenth from 0.6 to 1.4 (a diagonal every 0.07 b across the bilge, so
+/// that most bilge points own a crossing). From there they run down and outboard at 45°: the
+/// one from b meets a round bilge of any radius at its 45° point, normal to it.
+pub(crate) const DIAGONALS: [f64; 9] = [0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4];
 
 /// A crossing within this fraction of its girth interval from a knuckle is at the knuckle.
 const AT_KNUCKLE: f64 = 0.25;
@@ -264,13 +265,19 @@ mod tests {
                 "buttock 7.5",
                 "diagonal 1",
                 "diagonal 2",
-                "diagonal 3"
+                "diagonal 3",
+                "diagonal 4",
+                "diagonal 5",
+                "diagonal 6",
+                "diagonal 7",
+                "diagonal 8",
+                "diagonal 9"
             ]
         );
         let cuts = plan(&[vec![[0.0, 0.0], [11.0, 5.0]]]);
         assert_eq!(cuts[0].kind, CutKind::Buttock(3.0), "{cuts:?}");
         assert_eq!(cuts[2].kind, CutKind::Buttock(8.5), "{cuts:?}");
-        assert_eq!(cuts[4].origin, [0.0, 11.0], "{cuts:?}");
+        assert_eq!(cuts[7].origin, [0.0, 11.0], "{cuts:?}");
         // In millimetres the same hull gives the same lines.
         let cuts = plan(&[vec![[0.0, 0.0], [11000.0, 5000.0]]]);
         assert_eq!(cuts[1].kind, CutKind::Buttock(5500.0), "{cuts:?}");
@@ -283,7 +290,7 @@ mod tests {
         let cuts = plan(std::slice::from_ref(&pts));
         let diag = cuts
             .iter()
-            .find(|c| c.kind == CutKind::Diagonal(2))
+            .find(|c| c.kind == CutKind::Diagonal(5))
             .unwrap();
         let c = crossing(&fit(&pts, &[]), &pts, &[], diag).expect("a clean crossing");
         let h = std::f64::consts::FRAC_1_SQRT_2;
