@@ -2,7 +2,7 @@
 //! they reach the numbers.
 //!
 //! A true offset lies on a fair curve along the hull as well as on its own section. The check
-//! compares every point with two references:
+//! compares every point with these references:
 //!
 //! - **its longitudinal line** (`lines`): the waterline, keel line, flat of bottom or girth
 //!   line it is on, predicted at its station from up to two points on each side (Lagrange,
@@ -18,6 +18,12 @@
 //!   ([`crate::fitted::fit_station`]); the point's offset from that curve, less what the same
 //!   reference says at the neighbouring stations (the section fit's own error changes smoothly
 //!   along the hull).
+//!
+//! - **the buttocks and diagonals** (`cuts`, `across`): the stations' fitted sections cut by
+//!   3 buttocks and 9 diagonals at 45°; where the table is dense enough (two clean crossings
+//!   on each side), each crossing is predicted along x from its neighbours as on a line. A
+//!   point on no line at the bottom or the bilge that owns its station's crossing is checked
+//!   against it, and the suspects found by their lines there hear the cuts' opinion.
 //!
 //! Every point beyond the significance threshold is first replaced by its fair value, the
 //! most significant first, each change making the others' references cleaner (one error makes
@@ -160,8 +166,10 @@ pub struct CheckReport {
     pub cleared: Vec<Suspect>,
     /// Points in the table.
     pub points: usize,
-    /// Points compared with at least one longitudinal line.
+    /// Points compared with at least one longitudinal line, or with a buttock or diagonal.
     pub checked: usize,
+    /// Of those, the points on no line that only buttocks and diagonals compared.
+    pub checked_by_cuts: usize,
     /// Longitudinal lines found.
     pub lines: usize,
     /// The confidence threshold used.
@@ -406,6 +414,7 @@ pub fn check_hull(hull: &Hull, settings: &CheckSettings) -> CheckReport {
         .collect();
     let (found, compared, more) = work.cut_suspects(settings, &seen);
     report.checked += more;
+    report.checked_by_cuts = more;
     for suspect in found {
         if suspect.confidence >= settings.threshold {
             report.suspects.push(suspect);

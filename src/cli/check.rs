@@ -40,6 +40,17 @@ struct Report<'a> {
     suspects: Vec<SuspectReport>,
     /// Points examined and found in place after all, below the threshold.
     cleared: Vec<SuspectReport>,
+    /// The buttocks and diagonals the sections were cut with.
+    cuts: Vec<CutJson>,
+}
+
+/// A buttock or diagonal of the report.
+#[derive(Debug, Serialize)]
+struct CutJson {
+    name: String,
+    from: [f64; 2],
+    direction: [f64; 2],
+    checked: usize,
 }
 
 /// One suspect: the contract's keys first.
@@ -85,6 +96,15 @@ fn num(v: f64) -> String {
     let s = format!("{v:.4}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" { "0".into() } else { s.into() }
+}
+
+/// Names as a list in words: "a, b and c".
+fn join_names(names: &[String]) -> String {
+    match names {
+        [] => String::new(),
+        [one] => one.clone(),
+        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
+    }
 }
 
 /// The human-readable list.
@@ -136,6 +156,29 @@ fn text(hull: &Hull, file: &str, r: &CheckReport) -> String {
             },
         );
     }
+    let by_cuts: Vec<String> = r
+        .cuts
+        .iter()
+        .filter(|c| c.checked > 0)
+        .map(|c| {
+            if c.from[0] == 0.0 && c.direction[0] > 0.0 {
+                format!(
+                    "{} (45° down from z {} on the centreline)",
+                    c.name,
+                    num(c.from[1])
+                )
+            } else {
+                c.name.clone()
+            }
+        })
+        .collect();
+    if !by_cuts.is_empty() {
+        out += &format!(
+            "  (of these, {} on no line, compared along {})\n",
+            r.checked_by_cuts,
+            join_names(&by_cuts)
+        );
+    }
     if r.checked < r.points {
         out += &format!(
             "  ({} points are on no line along the hull with neighbours on both sides: the ends of lines, and points whose height no other station shares)\n",
@@ -183,6 +226,16 @@ pub(super) fn run(args: &CheckArgs) -> Result<(), CliError> {
                 .cleared
                 .iter()
                 .map(|s| suspect_report(&hull, s))
+                .collect(),
+            cuts: report
+                .cuts
+                .iter()
+                .map(|c| CutJson {
+                    name: c.name.clone(),
+                    from: c.from,
+                    direction: c.direction.map(|d| round(d, 1e-12)),
+                    checked: c.checked,
+                })
                 .collect(),
         };
         let mut s = serde_json::to_string_pretty(&doc)

@@ -133,3 +133,69 @@ fn bad_input_has_the_contract_exit_codes() {
     let out = hullfit(&["check", empty.path().to_str().unwrap()]);
     assert_eq!(code(&out), 65, "{}", stderr(&out));
 }
+
+/// The freighter with one more bilge offset at ST10, at a height no other station has
+/// (z = 1.3, on no waterline), its digits 7 and 3 swapped (10.373 for 10.733).
+fn bilge_error() -> tempfile::NamedTempFile {
+    let text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("hulls/freighter.toml"))
+            .unwrap();
+    let mut parts: Vec<String> = text.split("[[stations]]").map(String::from).collect();
+    let part = parts
+        .iter_mut()
+        .find(|p| p.contains("name = \"ST10\""))
+        .unwrap();
+    let old = "[10.229, 0.6375],";
+    assert!(part.contains(old), "{part}");
+    *part = part.replacen(old, "[10.229, 0.6375],\n    [10.373, 1.3],", 1);
+    let file = tempfile::Builder::new().suffix(".toml").tempfile().unwrap();
+    std::fs::write(file.path(), parts.join("[[stations]]")).unwrap();
+    file
+}
+
+#[test]
+fn a_bilge_point_on_no_waterline_is_reported_with_its_diagonal_in_text_and_json() {
+    let file = bilge_error();
+    let path = file.path().to_str().unwrap();
+    let out = hullfit(&["check", path, "--json"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let doc: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let cuts = doc["cuts"].as_array().expect("a cuts array");
+    assert_eq!(cuts.len(), 12, "{doc:#}");
+    for c in cuts {
+        for key in ["name", "from", "direction", "checked"] {
+            assert!(c.get(key).is_some(), "{key} in {c}");
+        }
+    }
+    let suspects = doc["suspects"].as_array().unwrap();
+    assert_eq!(suspects.len(), 1, "{doc:#}");
+    let s = &suspects[0];
+    assert_eq!(s["station"], "ST10", "{s}");
+    assert_eq!(s["point"], 3, "{s}");
+    let agree: Vec<&str> = s["agree"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|a| a.as_str().unwrap())
+        .collect();
+    let diagonal = agree
+        .iter()
+        .find(|a| a.starts_with("diagonal "))
+        .unwrap_or_else(|| panic!("a diagonal agrees: {agree:?}"));
+    assert!(
+        cuts.iter()
+            .any(|c| c["name"] == *diagonal && c["checked"].as_u64() >= Some(1)),
+        "{diagonal} compared the point: {cuts:?}"
+    );
+    let y = s["suggested"][0].as_f64().unwrap();
+    assert!((y - 10.733).abs() <= 0.02 * 10.733, "suggested {y}");
+    // The text names it too, and says what the diagonal is.
+    let out = hullfit(&["check", path]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    println!("{text}");
+    assert!(
+        text.contains(&format!("{diagonal} and section see it")),
+        "{text}"
+    );
+    assert!(text.contains("45° down from z"), "{text}");
+}

@@ -9,6 +9,7 @@ mod tui_support;
 
 mod bad_inputs;
 mod check_cli;
+mod check_cuts;
 mod check_freighter;
 mod check_offsets;
 mod cli;
