@@ -51,7 +51,7 @@ fn freighter_with_point(name: &str, z: f64) -> (Hull, usize, usize, [f64; 2]) {
 
 /// The suspect at (i, j), its suggestion within 2 % of the true value, seen by a cut and by
 /// no line.
-fn found_by_a_cut<'a>(report: &'a CheckReport, i: usize, j: usize, truth: [f64; 2]) -> &'a Suspect {
+fn found_by_a_cut(report: &CheckReport, i: usize, j: usize, truth: [f64; 2]) -> &Suspect {
     let s = report
         .suspects
         .iter()
