@@ -2,7 +2,7 @@
 //! they reach the numbers.
 //!
 //! A true offset lies on a fair curve along the hull as well as on its own section. The check
-//! compares every point with two references:
+//! compares every point with these references:
 //!
 //! - **its longitudinal line** (`lines`): the waterline, keel line, flat of bottom or girth
 //!   line it is on, predicted at its station from up to two points on each side (Lagrange,
@@ -18,6 +18,12 @@
 //!   ([`crate::fitted::fit_station`]); the point's offset from that curve, less what the same
 //!   reference says at the neighbouring stations (the section fit's own error changes smoothly
 //!   along the hull).
+//!
+//! - **the buttocks and diagonals** (`cuts`, `across`): the stations' fitted sections cut by
+//!   3 buttocks and 9 diagonals at 45°; where the table is dense enough (two clean crossings
+//!   on each side), each crossing is predicted along x from its neighbours as on a line. A
+//!   point on no line at the bottom or the bilge that owns its station's crossing is checked
+//!   against it, and the suspects found by their lines there hear the cuts' opinion.
 //!
 //! Every point beyond the significance threshold is first replaced by its fair value, the
 //! most significant first, each change making the others' references cleaner (one error makes
@@ -37,6 +43,8 @@
 //! with their section (the curve without them would round the corner) but are with their
 //! chine line.
 
+mod across;
+pub(crate) mod cuts;
 pub(crate) mod lines;
 pub(crate) mod section;
 pub(crate) mod typo;
@@ -73,6 +81,8 @@ const MIN_SIGNIFICANCE: f64 = 3.0;
 const SECTION_AGREES: f64 = 0.8;
 /// What the section's disagreement takes away.
 const SECTION_DISAGREES: f64 = 1.5;
+/// What the agreement of a buttock or diagonal (beside the point's own line or cut) adds.
+const CUT_AGREES: f64 = 0.4;
 /// What a typing slip that explains the value adds.
 const SLIP_EXPLAINS: f64 = 1.0;
 /// A slip explains a value only when the fair value's uncertainty is at most this fraction
@@ -156,14 +166,33 @@ pub struct CheckReport {
     pub cleared: Vec<Suspect>,
     /// Points in the table.
     pub points: usize,
-    /// Points compared with at least one longitudinal line.
+    /// Points compared with at least one longitudinal line, or with a buttock or diagonal.
     pub checked: usize,
+    /// Of those, the points on no line that only buttocks and diagonals compared.
+    pub checked_by_cuts: usize,
     /// Longitudinal lines found.
     pub lines: usize,
     /// The confidence threshold used.
     pub threshold: f64,
     /// The table's printing resolution (the smallest step of its half-breadths).
     pub resolution: f64,
+    /// The buttocks and diagonals the check cut the sections with.
+    pub cuts: Vec<CutReport>,
+}
+
+/// A buttock or diagonal of the check ([`CheckReport::cuts`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CutReport {
+    /// Its name: "buttock 2.5", "diagonal 1".
+    pub name: String,
+    /// Its point `[y, z]` of ordinate 0: on the baseline for a buttock, on the centreline
+    /// for a diagonal.
+    pub from: [f64; 2],
+    /// Its unit direction `[y, z]` in the body plan.
+    pub direction: [f64; 2],
+    /// The points on no compared longitudinal line that it compared (0 where the table is
+    /// too sparse along it, or no such point owns a crossing).
+    pub checked: usize,
 }
 
 /// One longitudinal line of the table with its fair values: what the editor's plan view of a
@@ -246,6 +275,10 @@ struct Work<'a> {
     cache: Vec<Vec<Option<(Residual, f64)>>>,
     /// The section reference's offset of each point, while its station is unchanged.
     offsets: std::cell::RefCell<Vec<Vec<Option<Option<f64>>>>>,
+    /// The buttocks and diagonals.
+    cuts: Vec<cuts::Cut>,
+    /// Each station's last fitted sections and their crossings of the cuts.
+    sections: std::cell::RefCell<Vec<Vec<across::Kept>>>,
 }
 
 /// A residual against a line: the point's compared coordinate minus the line's prediction.
@@ -372,6 +405,34 @@ pub fn check_hull(hull: &Hull, settings: &CheckSettings) -> CheckReport {
             report.cleared.push(suspect);
         }
     }
+    // The points no line compares, against the buttocks and diagonals.
+    let seen: Vec<Cell> = report
+        .suspects
+        .iter()
+        .chain(&report.cleared)
+        .map(|s| (s.station, s.point))
+        .collect();
+    let (found, compared, more) = work.cut_suspects(settings, &seen);
+    report.checked += more;
+    report.checked_by_cuts = more;
+    for suspect in found {
+        if suspect.confidence >= settings.threshold {
+            report.suspects.push(suspect);
+        } else {
+            report.cleared.push(suspect);
+        }
+    }
+    report.cuts = work
+        .cuts
+        .iter()
+        .zip(&compared)
+        .map(|(c, &n)| CutReport {
+            name: c.describe(),
+            from: c.origin,
+            direction: c.dir,
+            checked: n,
+        })
+        .collect();
     report
         .suspects
         .sort_by(|a, b| b.confidence.total_cmp(&a.confidence));
@@ -467,6 +528,7 @@ impl<'a> Work<'a> {
         let knuckles: Vec<Vec<usize>> = hull.stations.iter().map(|s| s.knuckles.clone()).collect();
         let lines = lines::build(&points, &knuckles, tol);
         let resolution = resolution(hull);
+        let cuts = cuts::plan(&points);
         Work {
             hull,
             points,
@@ -476,6 +538,8 @@ impl<'a> Work<'a> {
             resolution,
             cache: Vec::new(),
             offsets: std::cell::RefCell::new(Vec::new()),
+            cuts,
+            sections: std::cell::RefCell::new(Vec::new()),
         }
     }
 
@@ -957,6 +1021,14 @@ impl<'a> Work<'a> {
                 score -= SECTION_DISAGREES;
             }
         }
+        // The buttocks' and diagonals' opinions: those whose crossing at the station the
+        // point owns.
+        let (cuts_agree, cuts_disagree) = self.cut_opinions(w.cell, distance_vec(value, suggested));
+        if !cuts_agree.is_empty() {
+            score += CUT_AGREES;
+        }
+        agree.extend(cuts_agree);
+        disagree.extend(cuts_disagree);
         // A typing slip of the typed coordinate that lands on the fair value, sharply: the
         // fair value's uncertainty must be small beside the change the slip makes, or some
         // slip would land near any value.
@@ -1173,6 +1245,11 @@ fn same_family(a: LineKind, b: LineKind) -> bool {
         (LineKind::Girth(_), LineKind::Girth(_)) => true,
         (a, b) => a.compares_y() && b.compares_y(),
     }
+}
+
+/// a − b.
+fn distance_vec(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] - b[0], a[1] - b[1]]
 }
 
 fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
