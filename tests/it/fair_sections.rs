@@ -368,6 +368,76 @@ fn the_freighter_tables_give_their_exact_coefficients() {
     }
 }
 
+/// The chords of points first..=last, longest over shortest.
+fn chord_ratio(points: &[Vec2], first: usize, last: usize) -> f64 {
+    let chords: Vec<f64> = points[first..=last]
+        .windows(2)
+        .map(|w| dist(w[0], w[1]))
+        .collect();
+    let longest = chords.iter().copied().fold(0.0, f64::max);
+    let shortest = chords.iter().copied().fold(f64::INFINITY, f64::min);
+    longest / shortest
+}
+
+#[test]
+fn the_knots_note_speaks_of_uneven_points_only_where_they_are() {
+    // Every note that says "too unevenly spaced" on the samples and the table sections is
+    // about points whose chords really differ more than twofold: not on the merchant ship,
+    // spaced by its waterlines, nor where the freighter's bilges meet the side between two
+    // of them.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut stations: Vec<(String, Station)> = Vec::new();
+    for entry in std::fs::read_dir(root.join("hulls")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let h = load_hull(&path).unwrap_or_else(|e| panic!("{e}"));
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            stations.extend(h.stations.into_iter().map(|s| (name.clone(), s)));
+        }
+    }
+    let mut noted = Vec::new();
+    for (hull, st) in &stations {
+        let f = fit_marked(
+            &st.points,
+            &st.knuckles,
+            &st.tangents,
+            &FitSettings::default(),
+        )
+        .unwrap_or_else(|e| panic!("{hull} x = {}: {e}", st.x));
+        for n in &f.notes {
+            if let FitNote::KnotsPlaced { first, last, .. } = n {
+                let ratio = chord_ratio(&st.points, *first, *last);
+                assert!(
+                    ratio > 2.0,
+                    "{hull} x = {}: \"{n}\" where the chords differ {ratio:.3}-fold",
+                    st.x
+                );
+                noted.push(hull.clone());
+            }
+        }
+    }
+    assert!(
+        !noted.iter().any(|h| h == "merchant.toml"),
+        "merchant: {noted:?}"
+    );
+    for case in table_sections() {
+        let f = fit_section(&case.points, &[], &FitSettings::default()).unwrap();
+        assert!(
+            !f.notes
+                .iter()
+                .any(|n| matches!(n, FitNote::KnotsPlaced { .. })),
+            "{}: {:?}",
+            case.name,
+            f.notes
+        );
+    }
+    // The freighter's aft stations, crowded at the keel and the cut-up, do get it.
+    assert!(
+        noted.iter().any(|h| h == "freighter.toml"),
+        "no note on the freighter: {noted:?}"
+    );
+}
+
 /// A random midship or stern section as a yard's table gives it: a keel point, a flat of
 /// bottom, a circular bilge, a vertical side, at the classic waterlines above the keel.
 fn table_section() -> impl Strategy<Value = Vec<Vec2>> {

@@ -224,6 +224,10 @@ fn fit_curved(
     Ok(fit)
 }
 
+/// Chords of a piece's points that differ by more than this factor are what the notes call
+/// unevenly spaced (the factor of chord-length steps up to which uniform knots are tried).
+const UNEVEN_CHORDS: f64 = 2.0;
+
 /// The note that says how a curved piece's curve was started, where that was not the
 /// settings' way.
 fn note_start(
@@ -235,22 +239,31 @@ fn note_start(
 ) {
     let (first_in, last_in) = (layout.input(first), layout.input(last));
     match fit.start {
-        run::Start::KnotsPlaced => {
+        // The note is for the user's points spaced too unevenly for the settings' knots.
+        // Knots placed because the curve at those knots was not fair, or because the piece
+        // ends at a tangent point of the fit's own just short of a table point (a bilge
+        // meeting the side between two waterlines), are the fit's own business.
+        run::Start::KnotsPlaced { uneven: true } => {
             let q = &layout.points[first..=last];
             let chords: Vec<f64> = q.windows(2).map(|w| dist2(w[0], w[1]).sqrt()).collect();
             let longest = chords.iter().copied().fold(0.0, f64::max);
             let shortest = chords.iter().copied().fold(f64::INFINITY, f64::min);
-            notes.push(FitNote::KnotsPlaced {
-                first: first_in,
-                last: last_in,
-                spacing_ratio: longest / shortest,
-            });
+            let spacing_ratio = longest / shortest;
+            if spacing_ratio > UNEVEN_CHORDS {
+                notes.push(FitNote::KnotsPlaced {
+                    first: first_in,
+                    last: last_in,
+                    spacing_ratio,
+                });
+            }
         }
         run::Start::LeastVariation => notes.push(FitNote::LeastVariation {
             first: first_in,
             last: last_in,
         }),
-        run::Start::AsSet | run::Start::ShapePreserving => {}
+        run::Start::AsSet
+        | run::Start::KnotsPlaced { uneven: false }
+        | run::Start::ShapePreserving => {}
     }
 }
 

@@ -100,8 +100,9 @@ impl Run<'_> {
 pub(super) enum Start {
     /// The settings' knots and parameterization.
     AsSet,
-    /// Knots placed where the points are: they were too uneven for the settings' knots.
-    KnotsPlaced,
+    /// Knots placed where the points are: the points were too unevenly spaced for the
+    /// settings' knots (`uneven`), or the curve at those knots was not fair.
+    KnotsPlaced { uneven: bool },
     /// An interpolant's parameters of least curvature variation.
     LeastVariation,
     /// The shape-preserving interpolant.

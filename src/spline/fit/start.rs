@@ -102,7 +102,7 @@ pub(super) fn start_fit(
     let at_placed = attempt(
         warm.unwrap_or(&own),
         &placed,
-        Start::KnotsPlaced,
+        Start::KnotsPlaced { uneven: !even },
         PLACED_PENALTY,
     );
     // An interpolant asked for (as many control points as points, no smoothing) keeps the
