@@ -837,11 +837,40 @@ impl<'a> Work<'a> {
     /// Whether the point continues the line on one side much better than the two sides
     /// together predict it: the line changes shape there (the end of a flat or a parallel
     /// body, a transom), which a typing error does not explain.
+    ///
+    /// A half-breadth past every neighbour's on its line, by more than the noise floor, changes
+    /// no shape: it is a bump (a steep rise extrapolated from one side would carry a bilge
+    /// point past the beam of the parallel body).
     fn continues_one_side(&self, line: usize, pos: usize, r: f64) -> bool {
+        if self.beyond_neighbours(line, pos) {
+            return false;
+        }
         [Side::Aft, Side::Forward].into_iter().any(|side| {
             self.residual(line, pos, side)
                 .is_some_and(|one| one.r.abs() < ONE_SIDED * r.abs())
         })
+    }
+
+    /// Whether the half-breadth at `pos` of a waterline or flat lies outside the range of its
+    /// two neighbours on each side by more than [`MIN_SIGNIFICANCE`] times the noise floor.
+    fn beyond_neighbours(&self, line: usize, pos: usize) -> bool {
+        let l = &self.lines.lines[line];
+        if !l.kind.compares_y() {
+            return false;
+        }
+        let (lo, hi) = (pos.saturating_sub(2), (pos + 2).min(l.members.len() - 1));
+        let y = |k: usize| {
+            let (i, j) = l.members[k];
+            self.points[i][j][0]
+        };
+        let (min, max) = (lo..=hi)
+            .filter(|&k| k != pos)
+            .map(y)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            });
+        let margin = MIN_SIGNIFICANCE * self.floor;
+        y(pos) > max + margin || y(pos) < min - margin
     }
 
     /// Every point of every line at the stations in the range (inclusive) that could be a

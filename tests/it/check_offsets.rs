@@ -178,6 +178,37 @@ fn finds_nine_of_ten_typing_errors_with_their_true_values() {
 }
 
 #[test]
+fn a_bilge_point_typed_past_the_beam_is_a_bump_not_a_change_of_shape() {
+    // ST6's bilge point at the 0.25 T waterline, 10.69 typed 11.69: past every neighbour
+    // on its waterline and past the beam of the parallel body. The waterline rises so
+    // steeply there from aft that a straight continuation of the aft stations reaches 11.5,
+    // which must not excuse it as the end of the run.
+    let mut hull = load("tests/data/freighter_10wl.toml");
+    let i = index(&hull, "ST6");
+    let j = hull.stations[i]
+        .points
+        .iter()
+        .position(|p| p[1] == 2.125)
+        .expect("the 0.25 T waterline");
+    let true_value = hull.stations[i].points[j];
+    assert_eq!(true_value, [10.69, 2.125]);
+    hull.stations[i].points[j][0] = 11.69;
+    let report = check_hull(&hull, &CheckSettings::default());
+    show(&hull, &report);
+    let hit = report
+        .suspects
+        .iter()
+        .find(|s| s.station == i && s.point == j)
+        .unwrap_or_else(|| panic!("11.69 not flagged: {:?}", report.suspects));
+    assert!(
+        (hit.suggested[0] - 10.69).abs() <= 0.02 * 10.69,
+        "suggested {:?}",
+        hit.suggested
+    );
+    assert_eq!(report.suspects.len(), 1, "{:?}", report.suspects);
+}
+
+#[test]
 fn the_clean_freighter_tables_have_at_most_one_false_suspect() {
     for file in [
         "hulls/freighter.toml",
