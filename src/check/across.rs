@@ -34,7 +34,8 @@ use super::cuts::{Crossing, Cut, crossing};
 use super::section::Measure;
 use super::{
     CUT_AGREES, Cell, CheckSettings, SECTION_AGREES, SECTION_DISAGREES, SHARP, SLIP_EXPLAINS,
-    Suspect, Work, confidence, distance, lagrange_weights, length, median, normal, section, typo,
+    Suspect, Work, confidence, distance, lagrange_weights, length, normal, robust_scale, section,
+    typo,
 };
 use crate::fitted::fit_station;
 use crate::hull::Station;
@@ -297,7 +298,7 @@ impl Work<'_> {
         }
         // The table's rounding, seen along the cut.
         let floor = self.floor / crossing.cos.abs();
-        let sigma = (1.4826 * median(&mut v)).max(floor);
+        let sigma = robust_scale(&mut v, floor);
         Some(Seen {
             crossing,
             r,

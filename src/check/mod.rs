@@ -439,6 +439,12 @@ pub fn check_hull(hull: &Hull, settings: &CheckSettings) -> CheckReport {
     report
 }
 
+/// The robust spread of residuals `v`: 1.4826 × their median absolute value (the standard
+/// deviation where they are normal), and never below `floor`. It reorders `v`.
+fn robust_scale(v: &mut [f64], floor: f64) -> f64 {
+    (1.4826 * median(v)).max(floor)
+}
+
 fn median(v: &mut [f64]) -> f64 {
     if v.is_empty() {
         return 0.0;
@@ -801,7 +807,7 @@ impl<'a> Work<'a> {
         } else {
             1.0
         };
-        rough * (1.4826 * median(&mut v)).max(self.floor)
+        rough * robust_scale(&mut v, self.floor)
     }
 
     /// The corrected residuals (over their gains) of every line's points within three
@@ -1231,7 +1237,7 @@ impl<'a> Work<'a> {
         let mut scales: Vec<f64> = (0..line.members.len())
             .filter_map(|pos| self.corrected(l, pos).map(|r| r.r.abs() / r.gain))
             .collect();
-        let sigma = (1.4826 * median(&mut scales)).max(self.floor);
+        let sigma = robust_scale(&mut scales, self.floor);
         let typed = self.hull.stations[i].points[j];
         let y = typed[0];
         let fit = (y - pred).abs() / (gain * sigma);

@@ -461,24 +461,37 @@ impl BSpline {
         }
     }
 
+    /// Level r of de Boor's algorithm on knot span `span` at parameter t, in place: `d`
+    /// holds level r − 1 in its entries r − 1 ..= p, and gets level r in r ..= p.
+    fn de_boor_level(&self, span: usize, r: usize, t: f64, d: &mut [Vec2; M]) {
+        let p = self.degree;
+        let k = &self.knots;
+        for j in (r..=p).rev() {
+            let lo = k[span - p + j];
+            let hi = k[span + 1 + j - r];
+            let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
+            d[j] = [
+                (1.0 - a) * d[j - 1][0] + a * d[j][0],
+                (1.0 - a) * d[j - 1][1] + a * d[j][1],
+            ];
+        }
+    }
+
+    /// The control points of knot span `span`: level 0 of de Boor's algorithm there.
+    fn span_control(&self, span: usize) -> [Vec2; M] {
+        let p = self.degree;
+        let mut d = [[0.0; 2]; M];
+        d[..=p].copy_from_slice(&self.control[span - p..=span]);
+        d
+    }
+
     /// The polar form (blossom) of the polynomial piece on knot span `span`, evaluated at
     /// `args` (p values): de Boor's algorithm with a different parameter on each level.
     fn blossom(&self, span: usize, args: &[f64]) -> Vec2 {
         let p = self.degree;
-        let k = &self.knots;
-        let mut d = [[0.0; 2]; M];
-        d[..=p].copy_from_slice(&self.control[span - p..=span]);
+        let mut d = self.span_control(span);
         for (r, &t) in args.iter().enumerate().take(p) {
-            let r = r + 1;
-            for j in (r..=p).rev() {
-                let lo = k[span - p + j];
-                let hi = k[span + 1 + j - r];
-                let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
-                d[j] = [
-                    (1.0 - a) * d[j - 1][0] + a * d[j][0],
-                    (1.0 - a) * d[j - 1][1] + a * d[j][1],
-                ];
-            }
+            self.de_boor_level(span, r + 1, t, &mut d);
         }
         d[p]
     }
@@ -486,41 +499,26 @@ impl BSpline {
     fn extract_segments(&self) -> Vec<Segment> {
         let p = self.degree;
         let n = self.control.len() - 1;
-        let knots = &self.knots;
         let mut out = Vec::with_capacity(n + 1 - p);
         for span in p..=n {
-            let (u0, u1) = (knots[span], knots[span + 1]);
+            let (u0, u1) = (self.knots[span], self.knots[span + 1]);
             if u1 <= u0 {
                 continue;
             }
             // Bézier point i is the blossom at (u0^(p−i), u1^i): p − i levels of de Boor's
             // algorithm at u0, then i at u1. The levels at u0 are shared: from b_p down to b_0,
             // one more of them each time, and each point goes on from there at u1.
-            let level = |r: usize, j: usize, t: f64, d: &[Vec2; M]| -> Vec2 {
-                let lo = knots[span - p + j];
-                let hi = knots[span + 1 + j - r];
-                let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
-                [
-                    (1.0 - a) * d[j - 1][0] + a * d[j][0],
-                    (1.0 - a) * d[j - 1][1] + a * d[j][1],
-                ]
-            };
             let mut bez = [[0.0; 2]; M];
-            let mut at_u0 = [[0.0; 2]; M];
-            at_u0[..=p].copy_from_slice(&self.control[span - p..=span]);
+            let mut at_u0 = self.span_control(span);
             for i in (0..=p).rev() {
                 // at_u0 holds level p − i.
                 let from = p - i;
                 if from > 0 {
-                    for j in (from..=p).rev() {
-                        at_u0[j] = level(from, j, u0, &at_u0);
-                    }
+                    self.de_boor_level(span, from, u0, &mut at_u0);
                 }
                 let mut d = at_u0;
                 for r in from + 1..=p {
-                    for j in (r..=p).rev() {
-                        d[j] = level(r, j, u1, &d);
-                    }
+                    self.de_boor_level(span, r, u1, &mut d);
                 }
                 bez[i] = d[p];
             }
