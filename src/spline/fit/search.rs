@@ -275,6 +275,14 @@ fn auto_count(
     // The last refinement can move the curve off a criterion it met during the search: then
     // one more control point.
     loop {
+        // A smoothed curve with as many control points as the interpolant that fails before
+        // its last refinement gives way to the interpolant, which the fallback takes where it
+        // is fair: on no piece of the samples did that refinement (up to every step) make such
+        // a curve pass.
+        let interpolant_fair = interpolant.as_ref().is_some_and(Candidate::sound);
+        if interpolant_fair && fit.curve.control().len() >= points && !passes(&fit) {
+            return fallback(run, span, fit, interpolant, closest, notes);
+        }
         complete(&mut fit, run)?;
         let count = fit.curve.control().len();
         if passes(&fit) {
