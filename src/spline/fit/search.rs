@@ -272,14 +272,14 @@ fn auto_count(
             }
         }
     }
+    // A smoothed curve with as many control points as the interpolant that fails before its
+    // last refinement gives way to the interpolant, which the fallback takes where it is
+    // fair: on no piece of the samples did that refinement (up to every step) make such a
+    // curve pass.
+    let interpolant_fair = interpolant.as_ref().is_some_and(Candidate::sound);
     // The last refinement can move the curve off a criterion it met during the search: then
     // one more control point.
     loop {
-        // A smoothed curve with as many control points as the interpolant that fails before
-        // its last refinement gives way to the interpolant, which the fallback takes where it
-        // is fair: on no piece of the samples did that refinement (up to every step) make such
-        // a curve pass.
-        let interpolant_fair = interpolant.as_ref().is_some_and(Candidate::sound);
         if interpolant_fair && fit.curve.control().len() >= points && !passes(&fit) {
             return fallback(run, span, fit, interpolant, closest, notes);
         }
