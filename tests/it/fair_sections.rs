@@ -9,7 +9,8 @@ use hullfit::hydro::HydroModel;
 use hullfit::shapes::{CLASSIC_WATERLINES, table_sections};
 use hullfit::spline::Section;
 use hullfit::spline::fit::{
-    ControlPoints, FitNote, FitSettings, Suggestion, evaluate_control, fit_marked, fit_section,
+    ControlPoints, FitNote, FitSettings, NotSmoothed, Suggestion, evaluate_control, fit_marked,
+    fit_section,
 };
 use proptest::prelude::*;
 
@@ -528,4 +529,95 @@ fn a_fit_taken_over_by_hand_keeps_its_shape() {
         g.area,
         f.area
     );
+}
+
+#[test]
+fn the_interpolation_note_says_what_the_smoothed_fits_lacked_and_where() {
+    // "No smoothed fit meets the tolerance" was said of every interpolated piece of the
+    // samples, although on each some fit met it: the note now says what that fit lacked, the
+    // fairness (where) or the area (by how much), and each claim is checked here.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let (mut unfair, mut area) = (0, 0);
+    for name in [
+        "feeder",
+        "freighter",
+        "merchant",
+        "wigley",
+        "workboat",
+        "barge",
+    ] {
+        let hull = load_hull(&root.join(format!("hulls/{name}.toml"))).unwrap();
+        for (i, st) in hull.stations.iter().enumerate() {
+            let settings = hull.fit_settings(i);
+            let f = fit_marked(&st.points, &st.knuckles, &st.tangents, &settings).unwrap();
+            for n in &f.notes {
+                let FitNote::Interpolated { first, last, why } = *n else {
+                    continue;
+                };
+                match why {
+                    NotSmoothed::Unfair { between, .. } => {
+                        assert!(
+                            first <= between.0 && between.0 + 1 == between.1 && between.1 <= last,
+                            "{name} {i}: \"{n}\""
+                        );
+                        unfair += 1;
+                    }
+                    NotSmoothed::Area { change, allowed } => {
+                        assert!(
+                            change > allowed
+                                && (0.2 * settings.tolerance..0.25 * settings.tolerance)
+                                    .contains(&allowed),
+                            "{name} {i}: \"{n}\""
+                        );
+                        area += 1;
+                    }
+                    NotSmoothed::Tolerance => {}
+                }
+            }
+        }
+    }
+    assert!(unfair > 0 && area > 0, "unfair {unfair}, area {area}");
+    // The feeder's transom: its smoothed fits ring where the flat lower edge turns up.
+    let hull = load_hull(&root.join("hulls/feeder.toml")).unwrap();
+    let f = fit_section(&hull.stations[0].points, &[], &FitSettings::default()).unwrap();
+    let text: Vec<String> = f.notes.iter().map(|n| n.describe("mm")).collect();
+    assert!(
+        text.iter()
+            .any(|t| t.contains("are interpolated: a smoothed fit within the tolerance wiggles")),
+        "{text:?}"
+    );
+}
+
+#[test]
+fn a_count_asked_for_whose_curve_is_not_fair_is_noted_where() {
+    // Too few control points for the feeder's transom, whose flat lower edge turns up
+    // sharply: the curves asked for ring, and the notes say where.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let hull = load_hull(&root.join("hulls/feeder.toml")).unwrap();
+    let points = &hull.stations[0].points;
+    let mut noted = 0;
+    for k in 4..points.len() {
+        let asked = FitSettings {
+            control_points: ControlPoints::Count(k),
+            ..FitSettings::default()
+        };
+        let f = fit_section(points, &[], &asked).unwrap();
+        let lowest = points.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min);
+        let dip = lowest
+            - dense(&f.section)
+                .iter()
+                .map(|p| p[1])
+                .fold(f64::INFINITY, f64::min);
+        let unfair = f.notes.iter().find(|n| matches!(n, FitNote::Unfair { .. }));
+        // A dip past the fairness check's margin (0.1 % of the section's size) is noted.
+        if dip > 1e-3 * bbox_diagonal(points) {
+            let n = unfair.unwrap_or_else(|| panic!("{k} control points dip {dip:.1} mm unnoted"));
+            assert!(
+                matches!(n, FitNote::Unfair { first, last, .. } if *last == first + 1),
+                "{n}"
+            );
+        }
+        noted += usize::from(unfair.is_some());
+    }
+    assert!(noted > 0, "no count asked for was noted unfair");
 }

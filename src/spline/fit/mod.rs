@@ -34,7 +34,7 @@ mod suggest;
 
 pub use crate::geom::bbox_diagonal;
 pub use hand::evaluate_control;
-pub use note::{Defect, FitNote, FlatKind, Suggestion};
+pub use note::{Defect, FitNote, FlatKind, NotSmoothed, Suggestion};
 pub use refine::REPARAM_MIN_IMPROVEMENT;
 pub use result::{ARC_LENGTH_ACCURACY, SectionFit};
 pub use settings::{ControlPoints, FitSettings, KnotKind, MAX_REPARAM_STEPS, Parameterization};

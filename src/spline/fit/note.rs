@@ -81,6 +81,30 @@ pub enum Defect {
     CrossesCentreline(f64),
 }
 
+/// Why a piece's smoothed curves gave way to its interpolant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NotSmoothed {
+    /// None came within the tolerance.
+    Tolerance,
+    /// The last one within the tolerance was not fair: this defect between these two points
+    /// (indices into the station's points).
+    Unfair {
+        /// What was wrong with it.
+        defect: Defect,
+        /// Where.
+        between: (usize, usize),
+    },
+    /// Those within the tolerance were fair but changed the section's area by more than the
+    /// tolerance allows: the last by `change`, where `allowed` was allowed (both relative to
+    /// the interpolant's area).
+    Area {
+        /// The change of area, relative.
+        change: f64,
+        /// The change allowed, relative.
+        allowed: f64,
+    },
+}
+
 /// One note of a fit. `first..=last` and `point` are indices into the station's points.
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
@@ -146,12 +170,14 @@ pub enum FitNote {
         /// Last point of the piece.
         last: usize,
     },
-    /// No smoothed curve meets the tolerance: the points are interpolated.
+    /// No smoothed curve would do: the points are interpolated.
     Interpolated {
         /// First point of the piece.
         first: usize,
         /// Last point of the piece.
         last: usize,
+        /// What the smoothed curves lacked.
+        why: NotSmoothed,
     },
     /// No fair curve kept the area of the interpolant; the closest fair one is used.
     AreaMissed {
@@ -223,7 +249,7 @@ impl FitNote {
             | CountTooFewForDegree { first, last, .. }
             | KnotsPlaced { first, last, .. }
             | LeastVariation { first, last }
-            | Interpolated { first, last }
+            | Interpolated { first, last, .. }
             | AreaMissed { first, last, .. }
             | ShapePreserving { first, last, .. }
             | Unfair { first, last, .. } => Some((first, last)),
@@ -321,10 +347,26 @@ impl FitNote {
                 "points {first} to {last} are too unevenly spaced for uniform knots: the \
                  interpolant takes the parameters of least curvature variation"
             ),
-            Interpolated { first, last } => format!(
-                "points {first} to {last}: no smoothed fit meets the tolerance, so they are \
-                 interpolated"
-            ),
+            Interpolated { first, last, why } => match why {
+                NotSmoothed::Tolerance => format!(
+                    "points {first} to {last} are interpolated: no smoothed fit meets the \
+                     tolerance"
+                ),
+                NotSmoothed::Unfair {
+                    defect,
+                    between: (a, b),
+                } => format!(
+                    "points {first} to {last} are interpolated: a smoothed fit within the \
+                     tolerance {} between points {a} and {b}",
+                    defect_text(defect, &len)
+                ),
+                NotSmoothed::Area { change, allowed } => format!(
+                    "points {first} to {last} are interpolated: the smoothed fits within the \
+                     tolerance change the area by {} % ({} % allowed)",
+                    short(100.0 * change),
+                    short(100.0 * allowed)
+                ),
+            },
             AreaMissed {
                 first,
                 last,

@@ -2,8 +2,9 @@
 //! the fewest control points that meet the tolerance, keep the area and are fair, ending in
 //! the shape-preserving interpolant where no smooth fit is fair.
 
+use super::fairness::Fault;
 use super::fairness::{curvature_variation, curvature_variation_until};
-use super::note::FitNote;
+use super::note::{FitNote, NotSmoothed};
 use super::refine::{complete, refine};
 use super::run::{Candidate, Run, Start};
 use super::shape::shape_preserving;
@@ -121,6 +122,16 @@ pub(super) fn fit_run(
             };
             let mut fit = start_fit(&run, count, None)?;
             complete(&mut fit, &run)?;
+            // The count is the user's to choose; where its curve is not fair, they are told
+            // where and how.
+            if let Err(fault) = fit.fairness {
+                notes.push(FitNote::Unfair {
+                    first: span.original[fault.between.0],
+                    last: span.original[fault.between.1],
+                    defect: fault.defect,
+                    suggestion: None,
+                });
+            }
             Ok(fit)
         }
         // A system that cannot be solved at some count (a long, nearly straight piece off a
@@ -226,6 +237,9 @@ fn auto_count(
     let mut warm: Option<Vec<f64>> = None;
     // The sound candidate closest to the points, for when none meets the tolerance.
     let mut closest: Option<Candidate> = None;
+    // The fairness and area of the last candidate within the tolerance, for the note of a
+    // piece that is interpolated in the end.
+    let mut within: Option<(Result<(), Fault>, f64)> = None;
     let mut candidate = |count: usize| -> Result<Candidate, FitError> {
         let mut fit = start_fit(run, count, warm.as_deref())?;
         refine(
@@ -236,6 +250,9 @@ fn auto_count(
             Some(&passes),
         )?;
         warm = Some(fit.params.clone());
+        if fit.max_error() <= target {
+            within = Some((fit.fairness, fit.curve.area()));
+        }
         if fit.sound()
             && closest
                 .as_ref()
@@ -281,15 +298,20 @@ fn auto_count(
     // one more control point.
     loop {
         if interpolant_fair && fit.curve.control().len() >= points && !passes(&fit) {
-            return fallback(run, span, fit, interpolant, closest, notes);
+            let why = not_smoothed(within, area_ref.zip(area_allowance), span);
+            return fallback(run, span, fit, interpolant, closest, why, notes);
         }
         complete(&mut fit, run)?;
         let count = fit.curve.control().len();
         if passes(&fit) {
             return Ok(fit);
         }
+        if fit.max_error() <= target {
+            within = Some((fit.fairness, fit.curve.area()));
+        }
         if count >= points {
-            return fallback(run, span, fit, interpolant, closest, notes);
+            let why = not_smoothed(within, area_ref.zip(area_allowance), span);
+            return fallback(run, span, fit, interpolant, closest, why, notes);
         }
         fit = start_fit(run, count + 1, Some(&fit.params))?;
     }
@@ -306,6 +328,7 @@ fn fallback(
     full: Candidate,
     interpolant: Option<Candidate>,
     closest: Option<Candidate>,
+    why: NotSmoothed,
     notes: &mut Vec<FitNote>,
 ) -> Result<Candidate, FitError> {
     let (first, last) = (span.first(), span.last());
@@ -315,7 +338,7 @@ fn fallback(
         // A table's few offsets on a piece are interpolated as a matter of course; only
         // where many points get no smoothing is it worth saying.
         if run.q.len() > SPARSE_POINTS {
-            notes.push(FitNote::Interpolated { first, last });
+            notes.push(FitNote::Interpolated { first, last, why });
         }
         exact.finish(run);
         return Ok(exact);
@@ -358,6 +381,29 @@ fn fallback(
         suggestion: None,
     });
     Ok(shape_candidate(run))
+}
+
+/// What the smoothed curves of a piece lacked, from the fairness and area of the last one
+/// within the tolerance (`within`) and the area the search kept with its allowance.
+fn not_smoothed(
+    within: Option<(Result<(), Fault>, f64)>,
+    area: Option<(f64, f64)>,
+    span: Span<'_>,
+) -> NotSmoothed {
+    match (within, area) {
+        (Some((Err(fault), _)), _) => NotSmoothed::Unfair {
+            defect: fault.defect,
+            between: (
+                span.original[fault.between.0],
+                span.original[fault.between.1],
+            ),
+        },
+        (Some((Ok(()), got)), Some((kept, allowance))) if kept != 0.0 => NotSmoothed::Area {
+            change: (got - kept).abs() / kept.abs(),
+            allowed: allowance / kept.abs(),
+        },
+        _ => NotSmoothed::Tolerance,
+    }
 }
 
 /// The shape-preserving interpolant (of degree 2 or more), and whether the points lie on a
