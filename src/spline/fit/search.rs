@@ -2,8 +2,7 @@
 //! the fewest control points that meet the tolerance, keep the area and are fair, ending in
 //! the shape-preserving interpolant where no smooth fit is fair.
 
-use super::fairness::Fault;
-use super::fairness::{curvature_variation, curvature_variation_until};
+use super::fairness::{Fault, curvature_variation, curvature_variation_until};
 use super::note::{FitNote, NotSmoothed};
 use super::refine::{complete, refine};
 use super::run::{Candidate, Run, Start};
@@ -237,9 +236,9 @@ fn auto_count(
     let mut warm: Option<Vec<f64>> = None;
     // The sound candidate closest to the points, for when none meets the tolerance.
     let mut closest: Option<Candidate> = None;
-    // The fairness and area of the last candidate within the tolerance, for the note of a
+    // The area of the last candidate within the tolerance, or its fault, for the note of a
     // piece that is interpolated in the end.
-    let mut within: Option<(Result<(), Fault>, f64)> = None;
+    let mut within: Option<Result<f64, Fault>> = None;
     let mut candidate = |count: usize| -> Result<Candidate, FitError> {
         let mut fit = start_fit(run, count, warm.as_deref())?;
         refine(
@@ -250,9 +249,7 @@ fn auto_count(
             Some(&passes),
         )?;
         warm = Some(fit.params.clone());
-        if fit.max_error() <= target {
-            within = Some((fit.fairness, fit.curve.area()));
-        }
+        within = within_tolerance(&fit, target).or(within);
         if fit.sound()
             && closest
                 .as_ref()
@@ -306,9 +303,7 @@ fn auto_count(
         if passes(&fit) {
             return Ok(fit);
         }
-        if fit.max_error() <= target {
-            within = Some((fit.fairness, fit.curve.area()));
-        }
+        within = within_tolerance(&fit, target).or(within);
         if count >= points {
             let why = not_smoothed(within, area_ref.zip(area_allowance), span);
             return fallback(run, span, fit, interpolant, closest, why, notes);
@@ -383,22 +378,28 @@ fn fallback(
     Ok(shape_candidate(run))
 }
 
-/// What the smoothed curves of a piece lacked, from the fairness and area of the last one
-/// within the tolerance (`within`) and the area the search kept with its allowance.
+/// For a candidate within the tolerance, its area where it is fair, else its fault.
+fn within_tolerance(fit: &Candidate, target: f64) -> Option<Result<f64, Fault>> {
+    (fit.max_error() <= target).then(|| fit.fairness.map(|()| fit.curve.area()))
+}
+
+/// What the smoothed curves of a piece lacked, from the last one within the tolerance
+/// (`within`, as [`within_tolerance`] gives it) and the area the search kept with its
+/// allowance.
 fn not_smoothed(
-    within: Option<(Result<(), Fault>, f64)>,
+    within: Option<Result<f64, Fault>>,
     area: Option<(f64, f64)>,
     span: Span<'_>,
 ) -> NotSmoothed {
     match (within, area) {
-        (Some((Err(fault), _)), _) => NotSmoothed::Unfair {
+        (Some(Err(fault)), _) => NotSmoothed::Unfair {
             defect: fault.defect,
             between: (
                 span.original[fault.between.0],
                 span.original[fault.between.1],
             ),
         },
-        (Some((Ok(()), got)), Some((kept, allowance))) if kept != 0.0 => NotSmoothed::Area {
+        (Some(Ok(got)), Some((kept, allowance))) if kept != 0.0 => NotSmoothed::Area {
             change: (got - kept).abs() / kept.abs(),
             allowed: allowance / kept.abs(),
         },
