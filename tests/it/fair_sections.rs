@@ -595,6 +595,7 @@ fn a_count_asked_for_whose_curve_is_not_fair_is_noted_where() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let hull = load_hull(&root.join("hulls/feeder.toml")).unwrap();
     let points = &hull.stations[0].points;
+    let lowest = points.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min);
     let mut noted = 0;
     for k in 4..points.len() {
         let asked = FitSettings {
@@ -602,7 +603,6 @@ fn a_count_asked_for_whose_curve_is_not_fair_is_noted_where() {
             ..FitSettings::default()
         };
         let f = fit_section(points, &[], &asked).unwrap();
-        let lowest = points.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min);
         let dip = lowest
             - dense(&f.section)
                 .iter()

@@ -122,7 +122,10 @@ pub(super) fn fit_run(
             let mut fit = start_fit(&run, count, None)?;
             complete(&mut fit, &run)?;
             // The count is the user's to choose; where its curve is not fair, they are told
-            // where and how.
+            // where and how. No mark is suggested: such a curve rings because of the count,
+            // and a mark moves the ring rather than curing it (a midship table section at 7
+            // control points, flats off, told to mark the end of its flat of side as a
+            // tangent point, rings on the other side of it).
             if let Err(fault) = fit.fairness {
                 notes.push(FitNote::Unfair {
                     first: span.original[fault.between.0],
@@ -294,21 +297,20 @@ fn auto_count(
     // The last refinement can move the curve off a criterion it met during the search: then
     // one more control point.
     loop {
-        if interpolant_fair && fit.curve.control().len() >= points && !passes(&fit) {
-            let why = not_smoothed(within, area_ref.zip(area_allowance), span);
-            return fallback(run, span, fit, interpolant, closest, why, notes);
-        }
-        complete(&mut fit, run)?;
         let count = fit.curve.control().len();
-        if passes(&fit) {
-            return Ok(fit);
+        if !(interpolant_fair && count >= points && !passes(&fit)) {
+            complete(&mut fit, run)?;
+            if passes(&fit) {
+                return Ok(fit);
+            }
+            within = within_tolerance(&fit, target).or(within);
+            if count < points {
+                fit = start_fit(run, count + 1, Some(&fit.params))?;
+                continue;
+            }
         }
-        within = within_tolerance(&fit, target).or(within);
-        if count >= points {
-            let why = not_smoothed(within, area_ref.zip(area_allowance), span);
-            return fallback(run, span, fit, interpolant, closest, why, notes);
-        }
-        fit = start_fit(run, count + 1, Some(&fit.params))?;
+        let why = not_smoothed(within, area_ref.zip(area_allowance), span);
+        return fallback(run, span, fit, interpolant, closest, why, notes);
     }
 }
 
