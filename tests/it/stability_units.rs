@@ -62,9 +62,11 @@ fn millimetres_give_the_same_tonnes_and_criteria() {
     for (a, b) in m.2.iter().zip(&mm.2) {
         assert_eq!(a.pass, b.pass, "{}: {a:?} against {b:?}", a.name);
         if a.unit == "deg" {
-            // The maximum's heel is searched to 1e-7°.
+            // The maximum's heel is searched to 1e-7°, but the two hulls' fits agree only to
+            // a few parts in 1e9 (the refinement and the closest points stop at relative
+            // tolerances): at a flat maximum that moves the heel by up to some 1e-6°.
             assert!(
-                (a.attained - b.attained).abs() < 1e-6,
+                (a.attained - b.attained).abs() < 1e-5,
                 "{a:?} against {b:?}"
             );
             continue;

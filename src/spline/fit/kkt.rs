@@ -6,7 +6,7 @@
 //! (two right-hand sides). A tangent condition cross(C′(u_end), t) = 0 couples y and z, and
 //! the system then holds both coordinates' control points.
 
-use nalgebra::{DMatrix, Dyn, LU};
+use nalgebra::{Dyn, LU};
 
 use crate::geom::Vec2;
 use crate::spline::FitError;
@@ -49,23 +49,12 @@ struct Row {
     rhs: f64,
 }
 
-impl Row {
-    fn apply(&self, p: usize, y: &[f64], z: &[f64]) -> f64 {
-        (0..=p)
-            .map(|k| {
-                self.coeffs[k]
-                    * (self.weight[0] * y[self.base + k] + self.weight[1] * z[self.base + k])
-            })
-            .sum()
-    }
-}
-
 /// The smallest pivot of the KKT factorisation, relative to the largest, that is accepted.
 pub(super) const MIN_PIVOT_RATIO: f64 = 1e-10;
 
-/// From this many control points on, the KKT system is solved through its banded block
-/// (below); under it, the dense LU is as fast and handles a singular block too.
-const BANDED_FROM: usize = 64;
+/// Under this many control points, a system whose block M is singular is eliminated as a
+/// whole; from it on, that O(n³) would cost more than the caller's extra smoothing.
+const DENSE_BELOW: usize = 64;
 
 /// The smoothing weights tried, in turn, where the system with the settings' μ is singular
 /// (too few points in some span): a tiny penalty ties each unsupported control point to its
@@ -181,15 +170,25 @@ impl LeastSquares<'_> {
     }
 }
 
-/// Solves the KKT system [M, Cᵀ; C, 0][P; λ] = [AᵀQ; d]: by Gaussian elimination with
-/// partial pivoting, or for many control points by the banded Cholesky factorisation of M
-/// and the small Schur complement of the constraints, which costs O(n p²) instead of O(n³).
-/// The coordinates share one matrix where no tangent couples them, and are solved apart
-/// where every tangent lies along an axis (a flat of bottom or of side).
+/// Solves the KKT system [M, Cᵀ; C, 0][P; λ] = [AᵀQ; d]: by the banded Cholesky
+/// factorisation of M and the small Schur complement of the constraints, which costs
+/// O(n p²); where M alone is singular (a control point that only the end conditions
+/// determine, as in an interpolant with tangents), by Gaussian elimination of the whole
+/// system, for all but many control points.
 fn solve_kkt(ls: &LeastSquares<'_>, mu: f64) -> Option<Vec<Vec2>> {
-    if ls.count >= BANDED_FROM {
-        return solve_banded(ls, mu);
-    }
+    solve_banded(ls, mu).or_else(|| {
+        if ls.count < DENSE_BELOW {
+            solve_dense(ls, mu)
+        } else {
+            None
+        }
+    })
+}
+
+/// The KKT system by Gaussian elimination with partial pivoting. The coordinates share one
+/// matrix where no tangent couples them, and are solved apart where every tangent lies
+/// along an axis (a flat of bottom or of side).
+fn solve_dense(ls: &LeastSquares<'_>, mu: f64) -> Option<Vec<Vec2>> {
     let (p, count) = (ls.degree, ls.count);
     let mut m = Dense::zeros(count);
     let atq = ls.assemble(mu, |i, j, v| m.add_symmetric(i, j, v));
@@ -378,53 +377,66 @@ impl Dense {
 
 /// The banded path: M = AᵀA + μ·penalty by its banded Cholesky factor (the same for y and
 /// z), then the constraints through their Schur complement S = C H⁻¹ Cᵀ, H = diag(M, M).
-/// `None` where M is singular or too badly conditioned (a control point without a point of
-/// its own): the caller then adds smoothing, which ties such a control point to its
-/// neighbours.
+/// The y and z rows of an end share their coefficients, so M⁻¹ is applied once per end and
+/// per tangent. `None` where M is singular or too badly conditioned (a control point
+/// without a point of its own): the caller then solves the whole KKT system, or adds
+/// smoothing, which ties such a control point to its neighbours.
 fn solve_banded(ls: &LeastSquares<'_>, mu: f64) -> Option<Vec<Vec2>> {
     let (p, count) = (ls.degree, ls.count);
     let mut m = Band::zeros(count, p.max(2));
     let atq = ls.assemble(mu, |i, j, v| m.add(i, j, v));
     m.cholesky()?;
     let rows = ls.rows();
-    let inverse = |row: &Row, axis: usize| {
-        let mut col = vec![0.0; count];
-        for k in 0..=p {
-            col[row.base + k] = row.coeffs[k] * row.weight[axis];
+    // M⁻¹c for each row's coefficient vector c, shared by the rows that have the same one
+    // (the y and z rows of an end), as lanes solved in one sweep.
+    let mut of_row = [0; 6];
+    let mut lanes = 0;
+    for (r, row) in rows.iter().enumerate() {
+        let shared = r > 0 && {
+            let prev = &rows[r - 1];
+            prev.base == row.base && prev.coeffs == row.coeffs
+        };
+        if !shared {
+            lanes += 1;
         }
-        m.solve(&mut col);
-        col
-    };
-    // H⁻¹Cᵀ, one (y, z) column pair per row, and the unconstrained solution H⁻¹AᵀQ.
-    let cols: Vec<[Vec<f64>; 2]> = rows
-        .iter()
-        .map(|r| [inverse(r, 0), inverse(r, 1)])
-        .collect();
-    let free = [0, 1].map(|a| {
-        let mut col: Vec<f64> = atq.iter().map(|r| r[a]).collect();
-        m.solve(&mut col);
-        col
-    });
-    let k = rows.len();
-    let s = DMatrix::from_fn(k, k, |i, j| rows[i].apply(p, &cols[j][0], &cols[j][1]));
-    let g = DMatrix::from_fn(k, 1, |i, _| {
-        rows[i].apply(p, &free[0], &free[1]) - rows[i].rhs
-    });
-    let lu = s.lu();
-    if !well_conditioned(&lu) {
-        return None;
+        of_row[r] = lanes - 1;
     }
-    let lambda = lu.solve(&g)?;
-    let ctrl: Vec<Vec2> = (0..count)
-        .map(|i| {
-            let mut c = [free[0][i], free[1][i]];
-            for (l, col) in cols.iter().enumerate() {
-                c[0] -= lambda[(l, 0)] * col[0][i];
-                c[1] -= lambda[(l, 0)] * col[1][i];
+    let mut inverses = vec![[0.0; 4]; count];
+    for (r, row) in rows.iter().enumerate() {
+        for k in 0..=p {
+            inverses[row.base + k][of_row[r]] = row.coeffs[k];
+        }
+    }
+    m.solve(&mut inverses);
+    // The unconstrained solution H⁻¹AᵀQ, in place.
+    let mut ctrl = atq;
+    m.solve(&mut ctrl);
+    let constraints = rows.len();
+    let mut schur = Dense::zeros(constraints);
+    let mut g = Vec::with_capacity(constraints);
+    for (i, ri) in rows.iter().enumerate() {
+        let at = |k: usize| ri.base + k;
+        for (j, rj) in rows.iter().enumerate() {
+            let w = ri.weight[0] * rj.weight[0] + ri.weight[1] * rj.weight[1];
+            if w != 0.0 {
+                let lane = of_row[j];
+                let c: f64 = (0..=p).map(|k| ri.coeffs[k] * inverses[at(k)][lane]).sum();
+                schur.a[i * constraints + j] = w * c;
             }
-            c
-        })
-        .collect();
+        }
+        let free: [f64; 2] =
+            [0, 1].map(|axis| (0..=p).map(|k| ri.coeffs[k] * ctrl[at(k)][axis]).sum());
+        g.push(ri.weight[0] * free[0] + ri.weight[1] * free[1] - ri.rhs);
+    }
+    schur.solve(&mut g, 1)?;
+    for (r, row) in rows.iter().enumerate() {
+        let lane = of_row[r];
+        let f = row.weight.map(|w| g[r] * w);
+        for (c, inv) in ctrl.iter_mut().zip(&inverses) {
+            c[0] -= f[0] * inv[lane];
+            c[1] -= f[1] * inv[lane];
+        }
+    }
     finite(ctrl)
 }
 
@@ -504,24 +516,39 @@ impl Band {
         Some(())
     }
 
-    /// Solves L Lᵀ x = b in place.
-    fn solve(&self, x: &mut [f64]) {
+    /// Solves L Lᵀ x = b in place, for K right-hand sides at once (the lanes of each entry).
+    fn solve<const K: usize>(&self, x: &mut [[f64; K]]) {
         let w = self.width;
+        let stride = w + 1;
         for i in 0..self.size {
             let lo = i.saturating_sub(w);
-            let sum: f64 = (lo..i)
-                .zip(&x[lo..i])
-                .map(|(k, xk)| self.rows[self.at(i, k)] * xk)
-                .sum();
-            x[i] = (x[i] - sum) / self.rows[self.at(i, i)];
+            let row = &self.rows[i * stride + w + lo - i..(i + 1) * stride];
+            let (solved, rest) = x.split_at_mut(i);
+            let xi = &mut rest[0];
+            for (l, xk) in row.iter().zip(&solved[lo..]) {
+                for lane in 0..K {
+                    xi[lane] -= l * xk[lane];
+                }
+            }
+            let d = row[row.len() - 1];
+            for v in xi.iter_mut() {
+                *v /= d;
+            }
         }
         for i in (0..self.size).rev() {
             let hi = (i + w + 1).min(self.size);
-            let sum: f64 = (i + 1..hi)
-                .zip(&x[i + 1..hi])
-                .map(|(k, xk)| self.rows[self.at(k, i)] * xk)
-                .sum();
-            x[i] = (x[i] - sum) / self.rows[self.at(i, i)];
+            let (head, later) = x.split_at_mut(i + 1);
+            let xi = &mut head[i];
+            for (k, xk) in (i + 1..hi).zip(&later[..hi - i - 1]) {
+                let l = self.rows[self.at(k, i)];
+                for lane in 0..K {
+                    xi[lane] -= l * xk[lane];
+                }
+            }
+            let d = self.rows[self.at(i, i)];
+            for v in xi.iter_mut() {
+                *v /= d;
+            }
         }
     }
 }
@@ -583,30 +610,13 @@ mod tests {
         }
     }
 
-    /// The dense solve of any size: the KKT system of the coupled path.
-    fn solve_dense_for_test(ls: &LeastSquares<'_>, mu: f64) -> Option<Vec<Vec2>> {
-        let (p, count) = (ls.degree, ls.count);
-        let mut m = Dense::zeros(count);
-        let atq = ls.assemble(mu, |i, j, v| m.add_symmetric(i, j, v));
-        let rows = ls.rows();
-        let all: Vec<&Row> = rows.iter().collect();
-        let kkt = m.bordered(&all, p, |r| r.weight, 2);
-        let mut rhs: Vec<f64> = atq
-            .iter()
-            .map(|v| v[0])
-            .chain(atq.iter().map(|v| v[1]))
-            .chain(rows.iter().map(|r| r.rhs))
-            .collect();
-        kkt.solve(&mut rhs, 1)?;
-        Some((0..count).map(|i| [rhs[i], rhs[count + i]]).collect())
-    }
-
     #[test]
     fn banded_and_dense_solves_agree() {
         let (q, u) = arc();
         let along_axes = [Some([1.0, 0.0]), Some([0.0, 1.0])];
         let oblique = [Some([0.8, 0.6]), Some([0.6, 0.8])];
         for (count, mu) in [
+            (8, 1e-4),
             (20, 0.0),
             (40, 1e-4),
             (64, 0.0),
@@ -618,14 +628,9 @@ mod tests {
                 for t in [[None, None], along_axes, oblique] {
                     let knots = super::super::knots::knot_vector(kind, count, 3);
                     let ls = problem(&q, &u, &knots, mu, t);
-                    // Under 64 control points solve_kkt takes the dense paths: one matrix for
-                    // both coordinates, one per coordinate, or both coupled.
-                    let dense = if count < BANDED_FROM {
-                        solve_kkt(&ls, mu)
-                    } else {
-                        solve_dense_for_test(&ls, mu)
-                    }
-                    .expect("dense");
+                    // The dense paths: one matrix for both coordinates, one per coordinate,
+                    // or both coupled.
+                    let dense = solve_dense(&ls, mu).expect("dense");
                     let banded = solve_banded(&ls, mu).expect("banded");
                     for (i, (a, b)) in dense.iter().zip(&banded).enumerate() {
                         assert!(
