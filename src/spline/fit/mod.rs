@@ -199,8 +199,10 @@ fn fit_curved(
     let piece = layout.pieces[k];
     let tangents = layout.tangents(k);
     let fairness = Fairness::of(q, size);
+    let params = initial_params(q, settings.parameterization);
     let run = Run {
         q,
+        params: &params,
         degree: piece_degree(q.len(), tangents.iter().flatten().count(), settings),
         settings,
         mu,

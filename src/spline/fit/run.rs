@@ -20,6 +20,9 @@ const NEAREST_ACCURACY_RELATIVE: f64 = 1e-13;
 #[derive(Clone, Copy)]
 pub(super) struct Run<'a> {
     pub q: &'a [Vec2],
+    /// The points' parameters by the settings' parameterization, where every count's first
+    /// curve starts.
+    pub params: &'a [f64],
     pub degree: usize,
     pub settings: &'a FitSettings,
     /// The smoothing weight solved with.

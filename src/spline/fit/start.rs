@@ -66,7 +66,7 @@ pub(super) fn start_fit(
     let q = run.q;
     let degree = run.degree;
     let ends = run.tangent_ends();
-    let own = initial_params(q, run.settings.parameterization);
+    let own = run.params;
     let warm = warm.filter(|w| w.len() == q.len());
     let knots = knot_vector(run.settings.knots, count, degree);
     let mut fallback: Option<Candidate> = None;
@@ -87,9 +87,9 @@ pub(super) fn start_fit(
             }
             None
         };
-    let even = steps_ratio(&own) <= MAX_STEP_RATIO;
+    let even = steps_ratio(own) <= MAX_STEP_RATIO;
     if even {
-        for u in warm.into_iter().chain([own.as_slice()]) {
+        for u in warm.into_iter().chain([own]) {
             if well_supported(u, &knots, degree, count, ends)
                 && let Some(c) = attempt(u, &knots, Start::AsSet, Penalty::SecondDifferences)
             {
@@ -98,9 +98,9 @@ pub(super) fn start_fit(
         }
     }
     // The knots follow the settings' parameters, so that every count places them alike.
-    let placed = placed_knots(&with_tangent_ends(&own, ends), count, degree);
+    let placed = placed_knots(&with_tangent_ends(own, ends), count, degree);
     let at_placed = attempt(
-        warm.unwrap_or(&own),
+        warm.unwrap_or(own),
         &placed,
         Start::KnotsPlaced { uneven: !even },
         PLACED_PENALTY,
@@ -116,7 +116,7 @@ pub(super) fn start_fit(
         && matches!(run.settings.control_points, ControlPoints::Count(_));
     if interpolating
         && run.settings.knots == KnotKind::Uniform
-        && let Some(c) = fairer_interpolant(run, &knots, &own)
+        && let Some(c) = fairer_interpolant(run, &knots, own)
         && at_placed.as_ref().is_none_or(|p| {
             curvature_variation(&c.curve)
                 <= (1.0 - LEAST_VARIATION_GAIN) * curvature_variation(&p.curve)
@@ -127,7 +127,7 @@ pub(super) fn start_fit(
     if let Some(c) = at_placed {
         return Ok(c);
     }
-    if !even && let Some(c) = attempt(&own, &knots, Start::AsSet, Penalty::SecondDifferences) {
+    if !even && let Some(c) = attempt(own, &knots, Start::AsSet, Penalty::SecondDifferences) {
         return Ok(c);
     }
     fallback.ok_or(last_err)
