@@ -237,7 +237,8 @@ fn auto_count(
     };
     let full = settings.reparam_steps();
     let mut warm: Option<Vec<f64>> = None;
-    // The sound candidate closest to the points, for when none meets the tolerance.
+    // The sound candidate closest to the points within the tolerance, for a piece where none
+    // keeps the area too. One outside the tolerance is of no use there, and is not kept.
     let mut closest: Option<Candidate> = None;
     // The area of the last candidate within the tolerance, or its fault, for the note of a
     // piece that is interpolated in the end.
@@ -254,6 +255,7 @@ fn auto_count(
         warm = Some(fit.params.clone());
         within = within_tolerance(&fit, target).or(within);
         if fit.sound()
+            && fit.max_error() <= target
             && closest
                 .as_ref()
                 .is_none_or(|c| fit.max_error() < c.max_error())
@@ -316,8 +318,8 @@ fn auto_count(
 
 /// The curve of a piece where no count meets the tolerance with a fair curve that keeps the
 /// area. "Up to interpolation" ends at the interpolating curve where that is fair; otherwise
-/// the fair curve closest to the points if it meets the tolerance (it missed only the area),
-/// else the full count with ever less smoothing if that gets a fair curve within the
+/// at `closest`, the fair curve within the tolerance closest to the points (it missed only
+/// the area), else the full count with ever less smoothing if that gets a fair curve within the
 /// tolerance, else the shape-preserving interpolant, which is fair by construction.
 fn fallback(
     run: &Run<'_>,
@@ -340,7 +342,7 @@ fn fallback(
         exact.finish(run);
         return Ok(exact);
     }
-    if let Some(mut fair) = closest.filter(|c| c.max_error() <= target) {
+    if let Some(mut fair) = closest {
         fair.finish(run);
         notes.push(FitNote::AreaMissed {
             first,
