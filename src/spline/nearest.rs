@@ -52,6 +52,13 @@ impl<'a> Cursor<'a> {
         (s, (u - s.u0) / (s.u1 - s.u0))
     }
 
+    /// C(u).
+    #[inline]
+    pub(crate) fn point(&mut self, u: f64) -> Vec2 {
+        let (s, t) = self.locate(u);
+        s.point_local(self.degree, t)
+    }
+
     /// C(u), C'(u) and C''(u), derivatives with respect to u.
     #[inline]
     pub(crate) fn derivs(&mut self, u: f64) -> [Vec2; 3] {
@@ -230,6 +237,8 @@ mod tests {
         for u in us.into_iter().chain([f64::NAN, 0.4, f64::INFINITY, 0.1]) {
             let bits = |d: [Vec2; 3]| d.map(|v| v.map(f64::to_bits));
             assert_eq!(bits(cursor.derivs(u)), bits(curve.derivs(u)), "u = {u}");
+            let point = cursor.point(u).map(f64::to_bits);
+            assert_eq!(point, curve.point(u).map(f64::to_bits), "u = {u}");
         }
     }
 

@@ -6,6 +6,7 @@ use super::note::Defect;
 use crate::geom::{BBox, Vec2, cross, dot, sub};
 use crate::spline::curve::BSpline;
 use crate::spline::gauss;
+use crate::spline::nearest::Cursor;
 
 /// Between consecutive points, a sound curve stays within this fraction of their distance
 /// from the straight line joining them. (A quarter circle sampled only at its ends bulges
@@ -97,18 +98,20 @@ impl Fairness {
         // The curve's turning, ∫κ ds, by Gauss–Legendre over each interval.
         let mut reversals = Reversals::default();
         let (nodes, weights) = gauss::rule(4);
-        let mut b = curve.point(u[0]);
+        // Consecutive evaluations are close: mostly in the segment of the one before.
+        let mut at = Cursor::new(curve);
+        let mut b = at.point(u[0]);
         for (j, uw) in u.windows(2).enumerate() {
             let between = (j, j + 1);
             let fault = |defect| Err(Fault { defect, between });
             let a = b;
-            b = curve.point(uw[1]);
+            b = at.point(uw[1]);
             let d = sub(b, a);
             let len2 = dot(d, d);
             if len2 == 0.0 {
                 continue;
             }
-            let c = curve.point(0.5 * (uw[0] + uw[1]));
+            let c = at.point(0.5 * (uw[0] + uw[1]));
             let r = sub(c, a);
             let s = (dot(r, d) / len2).clamp(0.0, 1.0);
             let off = [r[0] - s * d[0], r[1] - s * d[1]];
@@ -123,7 +126,7 @@ impl Fairness {
             let half = 0.5 * (hi - lo);
             let mut arc = 0.0;
             for (x, w) in nodes.iter().zip(weights) {
-                let [_, d1, d2] = curve.derivs(lo + half * (x + 1.0));
+                let [_, d1, d2] = at.derivs(lo + half * (x + 1.0));
                 forward &= sign * dot(d1, d) > 0.0;
                 let speed2 = dot(d1, d1);
                 let speed = speed2.sqrt();
