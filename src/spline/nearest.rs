@@ -42,7 +42,7 @@ impl<'a> Cursor<'a> {
     }
 
     /// The segment containing u and the local t, as [`BSpline::locate`] finds them.
-    #[inline]
+    #[inline(always)]
     fn locate(&mut self, u: f64) -> (&'a Segment, f64) {
         // A NaN fails the test and goes to `locate` too.
         if !(self.from <= u && u < self.until) {
@@ -60,7 +60,7 @@ impl<'a> Cursor<'a> {
     }
 
     /// C(u), C'(u) and C''(u), derivatives with respect to u.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn derivs(&mut self, u: f64) -> [Vec2; 3] {
         let (s, t) = self.locate(u);
         let [c, d1, d2] = s.derivs_local(self.degree, t);
