@@ -276,7 +276,9 @@ impl Reversals {
         if turn == 0.0 || turn.is_nan() {
             return;
         }
-        if self.run != 0.0 && turn.signum() != self.run.signum() {
+        // Both are non-zero and not NaN (nor is a sum of turns of one sign): `< 0.0` tells
+        // their signs apart as `signum` does, without its NaN case.
+        if self.run != 0.0 && (turn < 0.0) != (self.run < 0.0) {
             self.close();
         }
         self.run += turn;
