@@ -110,7 +110,7 @@ fn newton_on(
     let mut u = u0.clamp(a, b);
     let [mut c, mut d1, mut d2] = curve.derivs(u);
     let mut f = dist2(c, q);
-    for _ in 0..max_iter {
+    for iteration in 1..=max_iter {
         let r = sub(c, q);
         let g = dot(r, d1);
         let speed2 = dot(d1, d1);
@@ -121,12 +121,19 @@ fn newton_on(
         // Newton where the model is convex, Gauss–Newton otherwise.
         let mut step = if h > 0.0 { -g / h } else { -g / speed2 };
         let mut accepted = None;
+        // The derivatives after the last step would go unused: its point is all it needs (the
+        // same as the derivatives' point, bit for bit).
+        let last = iteration == max_iter;
         for _ in 0..BACKTRACKS {
             let nu = (u + step).clamp(a, b);
             if nu == u {
                 break;
             }
-            let nd = curve.derivs(nu);
+            let nd = if last {
+                [curve.point(nu), d1, d2]
+            } else {
+                curve.derivs(nu)
+            };
             let nf = dist2(nd[0], q);
             if nf <= f {
                 accepted = Some((nu, nd, nf));
@@ -239,6 +246,7 @@ mod tests {
             assert_eq!(bits(cursor.derivs(u)), bits(curve.derivs(u)), "u = {u}");
             let point = cursor.point(u).map(f64::to_bits);
             assert_eq!(point, curve.point(u).map(f64::to_bits), "u = {u}");
+            assert_eq!(point, bits(curve.derivs(u))[0], "u = {u}");
         }
     }
 
