@@ -4,7 +4,7 @@
 
 use super::note::Defect;
 use crate::geom::{BBox, Vec2, cross, dot, sub};
-use crate::spline::curve::BSpline;
+use crate::spline::curve::{BSpline, Segment};
 use crate::spline::gauss;
 use crate::spline::nearest::Cursor;
 
@@ -218,8 +218,14 @@ pub(super) fn curvature_variation(curve: &BSpline) -> f64 {
 pub(super) fn curvature_variation_until(curve: &BSpline, enough: impl Fn(f64) -> bool) -> f64 {
     let p = curve.degree();
     let (x, w) = gauss::rule(VARIATION_NODES);
+    let curvature = |seg: &Segment, t: f64| {
+        let [d1, d2, _] = seg.derivs3_local(p, t);
+        cross(d1, d2) / dot(d1, d1).powf(1.5)
+    };
     let mut total = 0.0;
-    let mut previous: Option<(f64, f64)> = None; // (curvature at the end, length)
+    // The segment before and its length; its end curvature is taken only where a segment
+    // follows, and the sum goes on.
+    let mut previous: Option<(&Segment, f64)> = None;
     for seg in curve.segments() {
         let mut length = 0.0;
         for (xi, wi) in x.iter().zip(w) {
@@ -236,18 +242,14 @@ pub(super) fn curvature_variation_until(curve: &BSpline, enough: impl Fn(f64) ->
             total += 0.5 * wi * dk * dk / speed;
             length += 0.5 * wi * speed;
         }
-        let curvature = |t: f64| {
-            let [d1, d2, _] = seg.derivs3_local(p, t);
-            cross(d1, d2) / dot(d1, d1).powf(1.5)
-        };
-        if let Some((kappa, before)) = previous {
-            let jump = curvature(0.0) - kappa;
-            let mean = 0.5 * (before + length);
+        if let Some((before, before_length)) = previous {
+            let jump = curvature(seg, 0.0) - curvature(before, 1.0);
+            let mean = 0.5 * (before_length + length);
             if mean > 0.0 {
                 total += jump * jump / mean;
             }
         }
-        previous = Some((curvature(1.0), length));
+        previous = Some((seg, length));
         if enough(total) {
             break;
         }
