@@ -200,9 +200,9 @@ pub(crate) fn nearest_all(
     let mut cursor = Cursor::new(curve);
     for (j, (&qj, &g)) in q.iter().zip(guesses).enumerate() {
         let (u, d2) = if j == 0 {
-            (a, dist2(curve.point(a), qj))
+            (a, dist2(cursor.point(a), qj))
         } else if j == m {
-            (b, dist2(curve.point(b), qj))
+            (b, dist2(cursor.point(b), qj))
         } else if let Some(steps) = newton_steps {
             let (u, f, _) = newton_on(&mut cursor, (a, b), qj, g, steps, accuracy);
             (u, f)
