@@ -122,12 +122,13 @@ impl Fairness {
             // must keep moving forward along the chord: a tangent turned against it is a hook.
             let (lo, hi) = (uw[0].min(uw[1]), uw[0].max(uw[1]));
             let sign = if uw[1] >= uw[0] { 1.0 } else { -1.0 };
-            let mut forward = true;
             let half = 0.5 * (hi - lo);
             let mut arc = 0.0;
             for (x, w) in nodes.iter().zip(weights) {
                 let [_, d1, d2] = at.derivs(lo + half * (x + 1.0));
-                forward &= sign * dot(d1, d) > 0.0;
+                if !(sign * dot(d1, d) > 0.0) {
+                    return fault(Defect::Hook);
+                }
                 let speed2 = dot(d1, d1);
                 let speed = speed2.sqrt();
                 arc += w * half * speed;
@@ -135,9 +136,6 @@ impl Fairness {
                     // κ ds = (C′ × C″)/|C′|² du.
                     reversals.add(sign * w * half * cross(d1, d2) / speed2);
                 }
-            }
-            if !forward {
-                return fault(Defect::Hook);
             }
             if arc * arc > MAX_ARC_PER_CHORD * MAX_ARC_PER_CHORD * len2 {
                 return fault(Defect::Loop);
