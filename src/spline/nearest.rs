@@ -7,13 +7,14 @@ use crate::geom::{dist2, dot, sub};
 
 /// Evaluates a curve at parameters that move little from one call to the next, as Newton's
 /// iterates and a run's ordered points do: the segment last found is tried first, and only a
-/// parameter outside it is searched for. The results are those of [`BSpline::point`] and
-/// [`BSpline::derivs`], bit for bit.
+/// parameter outside it is searched for, from there. The results are those of
+/// [`BSpline::point`] and [`BSpline::derivs`], bit for bit.
 pub(crate) struct Cursor<'a> {
     curve: &'a BSpline,
     degree: usize,
-    /// The segment last found.
+    /// The segment last found, and its index.
     segment: &'a Segment,
+    index: usize,
     /// The parameters that [`BSpline::locate`] puts in `segment`: from its start (−∞ for the
     /// first segment) to the next one's (+∞ for the last), excluded.
     from: f64,
@@ -32,6 +33,7 @@ impl<'a> Cursor<'a> {
             curve,
             degree: curve.degree(),
             segment: &segs[i],
+            index: i,
             from: if i == 0 {
                 f64::NEG_INFINITY
             } else {
@@ -44,12 +46,26 @@ impl<'a> Cursor<'a> {
     /// The segment containing u and the local t, as [`BSpline::locate`] finds them.
     #[inline(always)]
     fn locate(&mut self, u: f64) -> (&'a Segment, f64) {
-        // A NaN fails the test and goes to `locate` too.
         if !(self.from <= u && u < self.until) {
-            *self = Cursor::at(self.curve, self.curve.locate(u).0);
+            *self = Cursor::at(self.curve, self.walk(u));
         }
         let s = self.segment;
         (s, (u - s.u0) / (s.u1 - s.u0))
+    }
+
+    /// The index of the segment that [`BSpline::locate`] finds for u, by a walk from the
+    /// current one (u is mostly in the next or the one before): the last segment that does
+    /// not start after u, or the first. A NaN goes to the last, as it does in the bisection.
+    fn walk(&self, u: f64) -> usize {
+        let segs = self.curve.segments();
+        let mut i = self.index;
+        while i + 1 < segs.len() && !(u < segs[i + 1].u0) {
+            i += 1;
+        }
+        while i > 0 && u < segs[i].u0 {
+            i -= 1;
+        }
+        i
     }
 
     /// C(u).
