@@ -29,17 +29,46 @@ pub(crate) fn find_span(n: usize, p: usize, u: f64, knots: &[f64]) -> usize {
     low
 }
 
+/// Calls `$f::<P>(args)` with the degree p as a constant, so that the recursions unroll and
+/// their scratch arrays stay in registers: the basis is evaluated for every point in every
+/// least-squares solve. A degree above [`MAX_DEGREE`] panics, as indexing the scratch did.
+macro_rules! by_degree {
+    ($p:expr, $f:ident($($arg:expr),*)) => {
+        match $p {
+            0 => $f::<0>($($arg),*),
+            1 => $f::<1>($($arg),*),
+            2 => $f::<2>($($arg),*),
+            3 => $f::<3>($($arg),*),
+            4 => $f::<4>($($arg),*),
+            5 => $f::<5>($($arg),*),
+            6 => $f::<6>($($arg),*),
+            7 => $f::<7>($($arg),*),
+            p => panic!("degree {p} above MAX_DEGREE"),
+        }
+    };
+}
+
 /// The p + 1 non-zero basis functions N_{span−p..=span}(u) (A2.2).
 pub(crate) fn basis_funs(span: usize, u: f64, p: usize, knots: &[f64]) -> SpanBasis {
+    by_degree!(p, basis_funs_n(span, u, knots))
+}
+
+/// basis_funs for degree P.
+#[inline(always)]
+fn basis_funs_n<const P: usize>(span: usize, u: f64, knots: &[f64]) -> SpanBasis {
+    // U_{span+1−P..=span+P}, bounds-checked once: U_{span+1−j} is k[P − j], U_{span+j} is
+    // k[P − 1 + j].
+    let k = &knots[span + 1 - P..span + 1 + P];
     let mut out = [0.0; MAX_DEGREE + 1];
     let mut left = [0.0; MAX_DEGREE + 1];
     let mut right = [0.0; MAX_DEGREE + 1];
     out[0] = 1.0;
-    for j in 1..=p {
-        left[j] = u - knots[span + 1 - j];
-        right[j] = knots[span + j] - u;
+    for j in 1..=P {
+        left[j] = u - k[P - j];
+        right[j] = k[P - 1 + j] - u;
         let mut saved = 0.0;
-        for r in 0..j {
+        // r < j, with a constant trip count so that both loops unroll.
+        for r in (0..P).filter(|&r| r < j) {
             let denom = right[r + 1] + left[j - r];
             let temp = if denom != 0.0 { out[r] / denom } else { 0.0 };
             out[r] = saved + right[r + 1] * temp;
@@ -48,6 +77,51 @@ pub(crate) fn basis_funs(span: usize, u: f64, p: usize, knots: &[f64]) -> SpanBa
         out[j] = saved;
     }
     out
+}
+
+/// One step k = K of the derivative loop of A2.3 for basis function r: row k of the
+/// coefficients a_{k,j} from row k − 1 (in `a`, replaced), and the sum of a_{k,j} times the
+/// basis values one degree lower, which is the k-th derivative of N_{span−p+r} over
+/// p!/(p−k)!. `ndu` holds the knot differences and basis values of basis_funs_n. Only the
+/// entries that step k − 1 wrote are read.
+#[inline(always)]
+fn ders_step<const P: usize, const K: usize>(
+    r: usize,
+    ndu: &[[f64; MAX_DEGREE + 1]; MAX_DEGREE + 1],
+    a: &mut [f64; MAX_DEGREE + 1],
+) -> f64 {
+    let prev = *a;
+    let pk = P - K;
+    let mut d = 0.0;
+    if r >= K {
+        let rk = r - K;
+        let denom = ndu[pk + 1][rk];
+        a[0] = if denom != 0.0 { prev[0] / denom } else { 0.0 };
+        d = a[0] * ndu[rk][pk];
+    }
+    for j in 1..K {
+        // A2.3's j1..=j2: the knot-difference index r − K + j lies in 0..=P − K.
+        if r + j >= K && r + j <= P {
+            let idx = r + j - K;
+            let denom = ndu[pk + 1][idx];
+            a[j] = if denom != 0.0 {
+                (prev[j] - prev[j - 1]) / denom
+            } else {
+                0.0
+            };
+            d += a[j] * ndu[idx][pk];
+        }
+    }
+    if r <= pk {
+        let denom = ndu[pk + 1][r];
+        a[K] = if denom != 0.0 {
+            -prev[K - 1] / denom
+        } else {
+            0.0
+        };
+        d += a[K] * ndu[r][pk];
+    }
+    d
 }
 
 /// The non-zero basis functions and their first `nd` derivatives (nd ≤ 3) at u (A2.3).
@@ -59,17 +133,30 @@ pub(crate) fn ders_basis_funs(
     nd: usize,
     knots: &[f64],
 ) -> [SpanBasis; 4] {
+    by_degree!(p, ders_basis_funs_n(span, u, nd, knots))
+}
+
+/// ders_basis_funs for degree P.
+#[inline(always)]
+fn ders_basis_funs_n<const P: usize>(
+    span: usize,
+    u: f64,
+    nd: usize,
+    knots: &[f64],
+) -> [SpanBasis; 4] {
     const M: usize = MAX_DEGREE + 1;
     let nd = nd.min(3);
+    // As in basis_funs_n: U_{span+1−j} is k[P − j], U_{span+j} is k[P − 1 + j].
+    let k = &knots[span + 1 - P..span + 1 + P];
     let mut ndu = [[0.0; M]; M];
     let mut left = [0.0; M];
     let mut right = [0.0; M];
     ndu[0][0] = 1.0;
-    for j in 1..=p {
-        left[j] = u - knots[span + 1 - j];
-        right[j] = knots[span + j] - u;
+    for j in 1..=P {
+        left[j] = u - k[P - j];
+        right[j] = k[P - 1 + j] - u;
         let mut saved = 0.0;
-        for r in 0..j {
+        for r in (0..P).filter(|&r| r < j) {
             // Lower triangle: knot differences; upper triangle: basis values.
             ndu[j][r] = right[r + 1] + left[j - r];
             let temp = if ndu[j][r] != 0.0 {
@@ -83,58 +170,29 @@ pub(crate) fn ders_basis_funs(
         ndu[j][j] = saved;
     }
     let mut ders = [[0.0; M]; 4];
-    for j in 0..=p {
-        ders[0][j] = ndu[j][p];
+    for j in 0..=P {
+        ders[0][j] = ndu[j][P];
     }
-    let mut a = [[0.0; M]; 2];
-    for r in 0..=p {
-        let (mut s1, mut s2) = (0usize, 1usize);
-        a[0][0] = 1.0;
-        for k in 1..=nd.min(p) {
-            let mut d = 0.0;
-            let rk = r as isize - k as isize;
-            let pk = p - k;
-            if r >= k {
-                let rku = rk as usize;
-                let denom = ndu[pk + 1][rku];
-                a[s2][0] = if denom != 0.0 { a[s1][0] / denom } else { 0.0 };
-                d = a[s2][0] * ndu[rku][pk];
-            }
-            let j1 = if rk >= -1 { 1 } else { (-rk) as usize };
-            let j2 = if r as isize - 1 <= pk as isize {
-                k - 1
-            } else {
-                p - r
-            };
-            for j in j1..=j2 {
-                let idx = (rk + j as isize) as usize;
-                let denom = ndu[pk + 1][idx];
-                a[s2][j] = if denom != 0.0 {
-                    (a[s1][j] - a[s1][j - 1]) / denom
-                } else {
-                    0.0
-                };
-                d += a[s2][j] * ndu[idx][pk];
-            }
-            if r <= pk {
-                let denom = ndu[pk + 1][r];
-                a[s2][k] = if denom != 0.0 {
-                    -a[s1][k - 1] / denom
-                } else {
-                    0.0
-                };
-                d += a[s2][k] * ndu[r][pk];
-            }
-            ders[k][r] = d;
-            std::mem::swap(&mut s1, &mut s2);
+    for r in 0..=P {
+        // Row k of the coefficients a_{k,j} replaces row k − 1 in place, from a_{0,0} = 1.
+        let mut a = [0.0; M];
+        a[0] = 1.0;
+        if nd >= 1 && P >= 1 {
+            ders[1][r] = ders_step::<P, 1>(r, &ndu, &mut a);
+        }
+        if nd >= 2 && P >= 2 {
+            ders[2][r] = ders_step::<P, 2>(r, &ndu, &mut a);
+        }
+        if nd >= 3 && P >= 3 {
+            ders[3][r] = ders_step::<P, 3>(r, &ndu, &mut a);
         }
     }
-    let mut factor = p as f64;
+    let mut factor = P as f64;
     for (k, row) in ders.iter_mut().enumerate().skip(1).take(nd) {
-        for v in row.iter_mut().take(p + 1) {
+        for v in row.iter_mut().take(P + 1) {
             *v *= factor;
         }
-        factor *= (p - k.min(p)) as f64;
+        factor *= (P - k.min(P)) as f64;
     }
     ders
 }
