@@ -80,16 +80,17 @@ fn basis_funs_n<const P: usize>(span: usize, u: f64, knots: &[f64]) -> SpanBasis
 }
 
 /// One step k = K of the derivative loop of A2.3 for basis function r: row k of the
-/// coefficients a_{k,j} from row k − 1 (in `a`, replaced), and the sum of a_{k,j} times the
-/// basis values one degree lower, which is the k-th derivative of N_{span−p+r} over
-/// p!/(p−k)!. `ndu` holds the knot differences and basis values of basis_funs_n. Only the
-/// entries that step k − 1 wrote are read.
+/// coefficients a_{k,j} from row k − 1 (in `a`, replaced), and into ders[k][r] the sum of
+/// a_{k,j} times the basis values one degree lower, which is the k-th derivative of
+/// N_{span−p+r} over p!/(p−k)!. `ndu` holds the knot differences and basis values of
+/// ders_basis_funs_n. Only the entries of `a` that step k − 1 wrote are read.
 #[inline(always)]
 fn ders_step<const P: usize, const K: usize>(
     r: usize,
     ndu: &[[f64; MAX_DEGREE + 1]; MAX_DEGREE + 1],
     a: &mut [f64; MAX_DEGREE + 1],
-) -> f64 {
+    ders: &mut [SpanBasis; 4],
+) {
     let prev = *a;
     let pk = P - K;
     let mut d = 0.0;
@@ -121,7 +122,7 @@ fn ders_step<const P: usize, const K: usize>(
         };
         d += a[K] * ndu[r][pk];
     }
-    d
+    ders[K][r] = d;
 }
 
 /// The non-zero basis functions and their first `nd` derivatives (nd ≤ 3) at u (A2.3).
@@ -178,13 +179,13 @@ fn ders_basis_funs_n<const P: usize>(
         let mut a = [0.0; M];
         a[0] = 1.0;
         if nd >= 1 && P >= 1 {
-            ders[1][r] = ders_step::<P, 1>(r, &ndu, &mut a);
+            ders_step::<P, 1>(r, &ndu, &mut a, &mut ders);
         }
         if nd >= 2 && P >= 2 {
-            ders[2][r] = ders_step::<P, 2>(r, &ndu, &mut a);
+            ders_step::<P, 2>(r, &ndu, &mut a, &mut ders);
         }
         if nd >= 3 && P >= 3 {
-            ders[3][r] = ders_step::<P, 3>(r, &ndu, &mut a);
+            ders_step::<P, 3>(r, &ndu, &mut a, &mut ders);
         }
     }
     let mut factor = P as f64;
