@@ -29,39 +29,49 @@ pub struct Segment {
     hodograph: [Vec2; M],
 }
 
-/// Calls `$self.$f::<P>($t)` with the degree as a constant, so that the Horner loops unroll:
-/// evaluation is the innermost loop of fitting, resampling and hydrostatics.
+/// Calls `$ty::$f::<P>(args)` with the degree as a constant, so that the loops over it unroll:
+/// evaluation is the innermost loop of fitting, resampling and hydrostatics, and the segments
+/// are rebuilt for every least-squares solve.
 macro_rules! by_degree {
-    ($p:expr, $f:ident, $self:ident, $t:expr) => {
+    ($p:expr, $ty:ident::$f:ident($($arg:expr),*)) => {
         match $p {
-            1 => $self.$f::<1>($t),
-            2 => $self.$f::<2>($t),
-            3 => $self.$f::<3>($t),
-            4 => $self.$f::<4>($t),
-            5 => $self.$f::<5>($t),
-            6 => $self.$f::<6>($t),
-            _ => $self.$f::<7>($t),
+            1 => $ty::$f::<1>($($arg),*),
+            2 => $ty::$f::<2>($($arg),*),
+            3 => $ty::$f::<3>($($arg),*),
+            4 => $ty::$f::<4>($($arg),*),
+            5 => $ty::$f::<5>($($arg),*),
+            6 => $ty::$f::<6>($($arg),*),
+            _ => $ty::$f::<7>($($arg),*),
         }
     };
 }
 
 impl Segment {
     fn new(u0: f64, u1: f64, bezier: [Vec2; M], p: usize) -> Segment {
+        by_degree!(p, Segment::from_bezier(u0, u1, bezier))
+    }
+
+    /// Segment::new for degree P.
+    #[inline(always)]
+    fn from_bezier<const P: usize>(u0: f64, u1: f64, bezier: [Vec2; M]) -> Segment {
         let mut power = [[0.0; 2]; M];
-        for (k, pk) in power.iter_mut().enumerate().take(p + 1) {
-            // a_k = C(p,k) Σ_i (−1)^{k−i} C(k,i) b_i
+        for (k, pk) in power.iter_mut().enumerate().take(P + 1) {
+            // a_k = C(p,k) Σ_{i≤k} (−1)^{k−i} C(k,i) b_i; the bound on i is a condition, so that
+            // the trip count is constant and both loops unroll.
             let mut acc = [0.0; 2];
-            for (i, b) in bezier.iter().enumerate().take(k + 1) {
-                let sign = if (k - i) % 2 == 0 { 1.0 } else { -1.0 };
-                let c = sign * binomial(k, i);
-                acc[0] += c * b[0];
-                acc[1] += c * b[1];
+            for (i, b) in bezier.iter().enumerate().take(P + 1) {
+                if i <= k {
+                    let sign = if (k - i) % 2 == 0 { 1.0 } else { -1.0 };
+                    let c = sign * binomial(k, i);
+                    acc[0] += c * b[0];
+                    acc[1] += c * b[1];
+                }
             }
-            let c = binomial(p, k);
+            let c = binomial(P, k);
             *pk = [c * acc[0], c * acc[1]];
         }
         let mut hodograph = [[0.0; 2]; M];
-        for k in 1..=p {
+        for k in 1..=P {
             hodograph[k - 1] = [k as f64 * power[k][0], k as f64 * power[k][1]];
         }
         Segment {
@@ -76,7 +86,7 @@ impl Segment {
     /// The point and its first two derivatives with respect to the local t.
     #[inline]
     pub fn derivs_local(&self, p: usize, t: f64) -> [Vec2; 3] {
-        by_degree!(p, derivs_n, self, t)
+        by_degree!(p, Segment::derivs_n(self, t))
     }
 
     #[inline(always)]
@@ -116,7 +126,7 @@ impl Segment {
     /// The point at local t.
     #[inline]
     pub fn point_local(&self, p: usize, t: f64) -> Vec2 {
-        by_degree!(p, point_n, self, t)
+        by_degree!(p, Segment::point_n(self, t))
     }
 
     #[inline(always)]
@@ -133,7 +143,7 @@ impl Segment {
     /// The first derivative with respect to the local t.
     #[inline]
     pub fn tangent_local(&self, p: usize, t: f64) -> Vec2 {
-        by_degree!(p, tangent_n, self, t)
+        by_degree!(p, Segment::tangent_n(self, t))
     }
 
     #[inline(always)]
@@ -336,32 +346,36 @@ impl BSpline {
     /// The segment containing u (the last one for u at or past the end), and the local t.
     #[inline]
     pub fn locate(&self, u: f64) -> (usize, f64) {
-        let segs = &self.segments;
-        let mut lo = 0;
-        let mut hi = segs.len();
-        while hi - lo > 1 {
-            let mid = (lo + hi) / 2;
-            if u < segs[mid].u0 {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        let s = &segs[lo];
+        // The segments after the first that start at or before u (all of them for a NaN u).
+        let lo = self.segments[1..].partition_point(|s| !(u < s.u0));
+        let s = &self.segments[lo];
         (lo, (u - s.u0) / (s.u1 - s.u0))
     }
 
     /// C(u).
     pub fn point(&self, u: f64) -> Vec2 {
+        by_degree!(self.degree, BSpline::point_n(self, u))
+    }
+
+    /// BSpline::point for degree P: one dispatch on the degree.
+    #[inline(always)]
+    fn point_n<const P: usize>(&self, u: f64) -> Vec2 {
         let (i, t) = self.locate(u);
-        self.segments[i].point_local(self.degree, t)
+        self.segments[i].point_n::<P>(t)
     }
 
     /// C(u), C'(u) and C''(u), derivatives with respect to u.
     pub fn derivs(&self, u: f64) -> [Vec2; 3] {
+        by_degree!(self.degree, BSpline::derivs_n(self, u))
+    }
+
+    /// BSpline::derivs for degree P: one dispatch on the degree, for the closest-point and
+    /// fairness loops that call it most.
+    #[inline(always)]
+    fn derivs_n<const P: usize>(&self, u: f64) -> [Vec2; 3] {
         let (i, t) = self.locate(u);
         let s = &self.segments[i];
-        let [c, d1, d2] = s.derivs_local(self.degree, t);
+        let [c, d1, d2] = s.derivs_n::<P>(t);
         let h = 1.0 / (s.u1 - s.u0);
         [c, [d1[0] * h, d1[1] * h], [d2[0] * h * h, d2[1] * h * h]]
     }
@@ -461,20 +475,10 @@ impl BSpline {
         }
     }
 
-    /// Level r of de Boor's algorithm on knot span `span` at parameter t, in place: `d`
-    /// holds level r − 1 in its entries r − 1 ..= p, and gets level r in r ..= p.
-    fn de_boor_level(&self, span: usize, r: usize, t: f64, d: &mut [Vec2; M]) {
+    /// The knots U_{span−p+1..=span+p} that de Boor's algorithm on knot span `span` reads.
+    fn span_knots(&self, span: usize) -> &[f64] {
         let p = self.degree;
-        let k = &self.knots;
-        for j in (r..=p).rev() {
-            let lo = k[span - p + j];
-            let hi = k[span + 1 + j - r];
-            let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
-            d[j] = [
-                (1.0 - a) * d[j - 1][0] + a * d[j][0],
-                (1.0 - a) * d[j - 1][1] + a * d[j][1],
-            ];
-        }
+        &self.knots[span + 1 - p..=span + p]
     }
 
     /// The control points of knot span `span`: level 0 of de Boor's algorithm there.
@@ -488,41 +492,54 @@ impl BSpline {
     /// The polar form (blossom) of the polynomial piece on knot span `span`, evaluated at
     /// `args` (p values): de Boor's algorithm with a different parameter on each level.
     fn blossom(&self, span: usize, args: &[f64]) -> Vec2 {
-        let p = self.degree;
+        by_degree!(self.degree, BSpline::blossom_n(self, span, args))
+    }
+
+    /// BSpline::blossom for degree P.
+    fn blossom_n<const P: usize>(&self, span: usize, args: &[f64]) -> Vec2 {
+        let k = self.span_knots(span);
         let mut d = self.span_control(span);
-        for (r, &t) in args.iter().enumerate().take(p) {
-            self.de_boor_level(span, r + 1, t, &mut d);
+        for (r, &t) in args.iter().enumerate().take(P) {
+            de_boor_level::<P>(k, r + 1, t, &mut d);
         }
-        d[p]
+        d[P]
     }
 
     fn extract_segments(&self) -> Vec<Segment> {
-        let p = self.degree;
+        by_degree!(self.degree, BSpline::extract_segments_n(self))
+    }
+
+    /// BSpline::extract_segments for degree P.
+    fn extract_segments_n<const P: usize>(&self) -> Vec<Segment> {
         let n = self.control.len() - 1;
-        let mut out = Vec::with_capacity(n + 1 - p);
-        for span in p..=n {
+        let mut out = Vec::with_capacity(n + 1 - P);
+        for span in P..=n {
             let (u0, u1) = (self.knots[span], self.knots[span + 1]);
             if u1 <= u0 {
                 continue;
             }
+            let k = self.span_knots(span);
             // Bézier point i is the blossom at (u0^(p−i), u1^i): p − i levels of de Boor's
             // algorithm at u0, then i at u1. The levels at u0 are shared: from b_p down to b_0,
             // one more of them each time, and each point goes on from there at u1.
             let mut bez = [[0.0; 2]; M];
             let mut at_u0 = self.span_control(span);
-            for i in (0..=p).rev() {
+            for i in (0..P + 1).rev() {
                 // at_u0 holds level p − i.
-                let from = p - i;
+                let from = P - i;
                 if from > 0 {
-                    self.de_boor_level(span, from, u0, &mut at_u0);
+                    de_boor_level::<P>(k, from, u0, &mut at_u0);
                 }
                 let mut d = at_u0;
-                for r in from + 1..=p {
-                    self.de_boor_level(span, r, u1, &mut d);
+                // Levels from + 1..=p, with a constant trip count so that the loops unroll.
+                for r in 1..P + 1 {
+                    if r > from {
+                        de_boor_level::<P>(k, r, u1, &mut d);
+                    }
                 }
-                bez[i] = d[p];
+                bez[i] = d[P];
             }
-            out.push(Segment::new(u0, u1, bez, p));
+            out.push(Segment::from_bezier::<P>(u0, u1, bez));
         }
         out
     }
@@ -577,6 +594,26 @@ impl BSpline {
             knots.extend(std::iter::repeat_n(seg.u1, copies));
         }
         BSpline::new(p, knots, control).expect("elevated Bézier segments form a valid curve")
+    }
+}
+
+/// Level r of de Boor's algorithm of degree P at t, in place, on the knots `k` of a span
+/// (U_{span−P+1..=span+P}, see BSpline::span_knots): `d` holds level r − 1 in its entries
+/// r − 1 ..= P, and gets level r in r ..= P.
+#[inline(always)]
+fn de_boor_level<const P: usize>(k: &[f64], r: usize, t: f64, d: &mut [Vec2; M]) {
+    // j = P down to r, with a constant trip count so that the loop unrolls.
+    for j in (1..P + 1).rev() {
+        if j < r {
+            continue;
+        }
+        let lo = k[j - 1];
+        let hi = k[P + j - r];
+        let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
+        d[j] = [
+            (1.0 - a) * d[j - 1][0] + a * d[j][0],
+            (1.0 - a) * d[j - 1][1] + a * d[j][1],
+        ];
     }
 }
 
