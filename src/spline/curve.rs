@@ -107,8 +107,19 @@ impl Segment {
 
     /// The first three derivatives with respect to the local t.
     pub fn derivs3_local(&self, p: usize, t: f64) -> [Vec2; 3] {
+        by_degree!(p, Segment::derivs3_n(self, t))
+    }
+
+    /// derivs3_local for degree P: with constant exponents, powi becomes the same squarings
+    /// inline instead of a library call.
+    #[inline(always)]
+    fn derivs3_n<const P: usize>(&self, t: f64) -> [Vec2; 3] {
         let mut d = [[0.0; 2]; 3];
-        for (k, ak) in self.power.iter().enumerate().take(p + 1).skip(1) {
+        // k = 1..=P, with a plain range so that the loop unrolls.
+        for (k, ak) in self.power.iter().enumerate().take(P + 1) {
+            if k == 0 {
+                continue;
+            }
             let kf = k as f64;
             for i in 0..2 {
                 d[0][i] += kf * ak[i] * t.powi(k as i32 - 1);
