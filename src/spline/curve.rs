@@ -534,6 +534,12 @@ impl BSpline {
             // algorithm at u0, then i at u1. The levels at u0 are shared: from b_p down to b_0,
             // one more of them each time, and each point goes on from there at u1.
             let mut bez = [[0.0; 2]; M];
+            // The levels at u1 blend with the same weights for every point: level r's are
+            // alpha_u1[r].
+            let mut alpha_u1 = [[0.0; M]; M];
+            for (r, alpha) in alpha_u1.iter_mut().enumerate().take(P + 1).skip(1) {
+                *alpha = de_boor_weights::<P>(k, r, u1);
+            }
             let mut at_u0 = self.span_control(span);
             for i in (0..P + 1).rev() {
                 // at_u0 holds level p − i.
@@ -543,9 +549,9 @@ impl BSpline {
                 }
                 let mut d = at_u0;
                 // Levels from + 1..=p, with a constant trip count so that the loops unroll.
-                for r in 1..P + 1 {
+                for (r, alpha) in alpha_u1.iter().enumerate().take(P + 1).skip(1) {
                     if r > from {
-                        de_boor_level::<P>(k, r, u1, &mut d);
+                        de_boor_blend::<P>(r, alpha, &mut d);
                     }
                 }
                 bez[i] = d[P];
@@ -613,14 +619,33 @@ impl BSpline {
 /// r − 1 ..= P, and gets level r in r ..= P.
 #[inline(always)]
 fn de_boor_level<const P: usize>(k: &[f64], r: usize, t: f64, d: &mut [Vec2; M]) {
+    de_boor_blend::<P>(r, &de_boor_weights::<P>(k, r, t), d);
+}
+
+/// The weights of level r of de_boor_level, in entries r ..= P.
+#[inline(always)]
+fn de_boor_weights<const P: usize>(k: &[f64], r: usize, t: f64) -> [f64; M] {
+    let mut alpha = [0.0; M];
+    // j = r..=P, with a constant trip count so that the loop unrolls.
+    for (j, a) in alpha.iter_mut().enumerate().take(P + 1).skip(1) {
+        if j >= r {
+            let lo = k[j - 1];
+            let hi = k[P + j - r];
+            *a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
+        }
+    }
+    alpha
+}
+
+/// Level r of de_boor_level with its weights `alpha` given.
+#[inline(always)]
+fn de_boor_blend<const P: usize>(r: usize, alpha: &[f64; M], d: &mut [Vec2; M]) {
     // j = P down to r, with a constant trip count so that the loop unrolls.
     for j in (1..P + 1).rev() {
         if j < r {
             continue;
         }
-        let lo = k[j - 1];
-        let hi = k[P + j - r];
-        let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
+        let a = alpha[j];
         d[j] = [
             (1.0 - a) * d[j - 1][0] + a * d[j][0],
             (1.0 - a) * d[j - 1][1] + a * d[j][1],
