@@ -358,7 +358,15 @@ impl BSpline {
     #[inline]
     pub fn locate(&self, u: f64) -> (usize, f64) {
         // The segments after the first that start at or before u (all of them for a NaN u).
-        let lo = self.segments[1..].partition_point(|s| !(u < s.u0));
+        // Up to 17 segments (a typical section has fewer), a scan costs fewer instructions
+        // than bisection; both find the same segment.
+        let rest = &self.segments[1..];
+        let starts_before = |s: &Segment| !(u < s.u0);
+        let lo = if rest.len() <= 16 {
+            rest.iter().take_while(|s| starts_before(s)).count()
+        } else {
+            rest.partition_point(starts_before)
+        };
         let s = &self.segments[lo];
         (lo, (u - s.u0) / (s.u1 - s.u0))
     }
