@@ -183,9 +183,16 @@ impl Segment {
 
     /// ∫ y dz over local [t0, t1] (exact: the integrand has degree 2p − 1).
     pub fn area_between(&self, p: usize, t0: f64, t1: f64) -> f64 {
-        gauss::integrate(gauss::nodes_for_degree(2 * p), t0, t1, |t| {
-            let c = self.point_local(p, t);
-            c[0] * self.tangent_local(p, t)[1]
+        let nodes = gauss::nodes_for_degree(2 * p);
+        by_degree!(p, Segment::area_n(self, nodes, t0, t1))
+    }
+
+    /// area_between for degree P on `nodes` nodes: one dispatch on the degree for all of them.
+    #[inline(always)]
+    fn area_n<const P: usize>(&self, nodes: usize, t0: f64, t1: f64) -> f64 {
+        gauss::integrate(nodes, t0, t1, |t| {
+            let c = self.point_n::<P>(t);
+            c[0] * self.tangent_n::<P>(t)[1]
         })
     }
 
