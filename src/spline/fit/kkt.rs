@@ -382,8 +382,22 @@ impl Dense {
 /// without a point of its own): the caller then solves the whole KKT system, or adds
 /// smoothing, which ties such a control point to its neighbours.
 fn solve_banded(ls: &LeastSquares<'_>, mu: f64) -> Option<Vec<Vec2>> {
+    // The band's width as a constant, so that its loops unroll: M couples control points up
+    // to p apart, and the second differences up to 2.
+    match ls.degree {
+        0..=2 => solve_banded_n::<2>(ls, mu),
+        3 => solve_banded_n::<3>(ls, mu),
+        4 => solve_banded_n::<4>(ls, mu),
+        5 => solve_banded_n::<5>(ls, mu),
+        6 => solve_banded_n::<6>(ls, mu),
+        _ => solve_banded_n::<7>(ls, mu),
+    }
+}
+
+/// solve_banded for a band W wide.
+fn solve_banded_n<const W: usize>(ls: &LeastSquares<'_>, mu: f64) -> Option<Vec<Vec2>> {
     let (p, count) = (ls.degree, ls.count);
-    let mut m = Band::zeros(count, p.max(2));
+    let mut m = Band::<W>::zeros(count);
     let atq = ls.assemble(mu, |i, j, v| m.add(i, j, v));
     m.cholesky()?;
     let rows = ls.rows();
@@ -459,57 +473,53 @@ pub(super) fn well_conditioned(lu: &LU<f64, Dyn, Dyn>) -> bool {
     lo > MIN_PIVOT_RATIO * hi
 }
 
-/// A symmetric positive definite band matrix: the lower band, row by row, `width` entries
-/// left of the diagonal; factorised in place into its Cholesky factor L.
-struct Band {
-    width: usize,
-    /// Row i holds entries (i, i − width ..= i), the diagonal last.
-    rows: Vec<f64>,
-    size: usize,
+/// A symmetric positive definite band matrix: the lower band, row by row, W entries left of
+/// the diagonal; factorised in place into its Cholesky factor L.
+struct Band<const W: usize> {
+    /// Row i holds entries (i, i − W ..= i) at W + j − i, the diagonal at W; entries left of
+    /// the matrix stay zero, so the loops over a row need no bounds.
+    rows: Vec<[f64; BAND]>,
 }
 
-impl Band {
-    fn zeros(size: usize, width: usize) -> Self {
+/// The room for a band row: W + 1 ≤ MAX_DEGREE + 1 entries.
+const BAND: usize = crate::spline::basis::MAX_DEGREE + 1;
+
+impl<const W: usize> Band<W> {
+    fn zeros(size: usize) -> Self {
         Band {
-            width,
-            rows: vec![0.0; size * (width + 1)],
-            size,
+            rows: vec![[0.0; BAND]; size],
         }
     }
 
-    /// Index of entry (i, j), j ≤ i ≤ j + width.
-    fn at(&self, i: usize, j: usize) -> usize {
-        i * (self.width + 1) + self.width + j - i
-    }
-
-    /// Adds v to entry (i, j) of the lower band, j ≤ i.
+    /// Adds v to entry (i, j) of the lower band, j ≤ i ≤ j + W.
     fn add(&mut self, i: usize, j: usize, v: f64) {
-        let k = self.at(i, j);
-        self.rows[k] += v;
+        self.rows[i][W + j - i] += v;
     }
 
     /// L Lᵀ = M in place; `None` where a pivot falls below [`MIN_PIVOT_RATIO`] of the
     /// largest diagonal entry (singular or nearly so).
     fn cholesky(&mut self) -> Option<()> {
-        let w = self.width;
-        let largest = (0..self.size)
-            .map(|i| self.rows[self.at(i, i)])
-            .fold(0.0f64, f64::max);
-        for i in 0..self.size {
-            let lo = i.saturating_sub(w);
-            for j in lo..=i {
-                let mut sum = self.rows[self.at(i, j)];
-                for k in lo.max(j.saturating_sub(w))..j {
-                    sum -= self.rows[self.at(i, k)] * self.rows[self.at(j, k)];
+        let largest = self.rows.iter().map(|r| r[W]).fold(0.0f64, f64::max);
+        for i in 0..self.rows.len() {
+            // Entry (i, j = i − W + c); the products over k = i − W + t, t < c, pair entry t
+            // of row i with entry t + W − c of row j (zeros where k < 0).
+            for c in W.saturating_sub(i)..=W {
+                let j = i + c - W;
+                let (upper, lower) = self.rows.split_at_mut(i);
+                let ri = &mut lower[0];
+                let rj: &[f64; BAND] = if c == W { &[0.0; BAND] } else { &upper[j] };
+                let mut sum = ri[c];
+                for t in 0..c {
+                    let own = if c == W { ri[t] } else { rj[t + W - c] };
+                    sum -= ri[t] * own;
                 }
-                let idx = self.at(i, j);
-                if j == i {
+                if c == W {
                     if !(sum > MIN_PIVOT_RATIO * largest) {
                         return None;
                     }
-                    self.rows[idx] = sum.sqrt();
+                    ri[W] = sum.sqrt();
                 } else {
-                    self.rows[idx] = sum / self.rows[self.at(j, j)];
+                    ri[c] = sum / rj[W];
                 }
             }
         }
@@ -518,36 +528,33 @@ impl Band {
 
     /// Solves L Lᵀ x = b in place, for K right-hand sides at once (the lanes of each entry).
     fn solve<const K: usize>(&self, x: &mut [[f64; K]]) {
-        let w = self.width;
-        let stride = w + 1;
-        for i in 0..self.size {
-            let lo = i.saturating_sub(w);
-            let row = &self.rows[i * stride + w + lo - i..(i + 1) * stride];
+        let size = self.rows.len();
+        for i in 0..size {
+            let row = &self.rows[i];
             let (solved, rest) = x.split_at_mut(i);
             let xi = &mut rest[0];
-            for (l, xk) in row.iter().zip(&solved[lo..]) {
+            for t in W.saturating_sub(i)..W {
+                let xk = &solved[i + t - W];
                 for lane in 0..K {
-                    xi[lane] -= l * xk[lane];
+                    xi[lane] -= row[t] * xk[lane];
                 }
             }
-            let d = row[row.len() - 1];
             for v in xi.iter_mut() {
-                *v /= d;
+                *v /= row[W];
             }
         }
-        for i in (0..self.size).rev() {
-            let hi = (i + w + 1).min(self.size);
+        for i in (0..size).rev() {
+            let hi = (i + W + 1).min(size);
             let (head, later) = x.split_at_mut(i + 1);
             let xi = &mut head[i];
             for (k, xk) in (i + 1..hi).zip(&later[..hi - i - 1]) {
-                let l = self.rows[self.at(k, i)];
+                let l = self.rows[k][W + i - k];
                 for lane in 0..K {
                     xi[lane] -= l * xk[lane];
                 }
             }
-            let d = self.rows[self.at(i, i)];
             for v in xi.iter_mut() {
-                *v /= d;
+                *v /= self.rows[i][W];
             }
         }
     }
