@@ -438,17 +438,20 @@ fn solve_banded_n<const W: usize>(ls: &LeastSquares<'_>, mu: f64) -> Option<Vec<
                 schur.a[i * constraints + j] = w * c;
             }
         }
-        let free: [f64; 2] =
-            [0, 1].map(|axis| (0..=p).map(|k| ri.coeffs[k] * ctrl[at(k)][axis]).sum());
-        g.push(ri.weight[0] * free[0] + ri.weight[1] * free[1] - ri.rhs);
+        let free = |axis: usize| -> f64 { (0..=p).map(|k| ri.coeffs[k] * ctrl[at(k)][axis]).sum() };
+        g.push(ri.weight[0] * free(0) + ri.weight[1] * free(1) - ri.rhs);
     }
     schur.solve(&mut g, 1)?;
     for (r, row) in rows.iter().enumerate() {
         let lane = of_row[r];
-        let f = row.weight.map(|w| g[r] * w);
-        for (c, inv) in ctrl.iter_mut().zip(&inverses) {
-            c[0] -= f[0] * inv[lane];
-            c[1] -= f[1] * inv[lane];
+        // A row on one coordinate (an end's y or z) leaves the other alone.
+        for axis in 0..2 {
+            let f = g[r] * row.weight[axis];
+            if f != 0.0 {
+                for (c, inv) in ctrl.iter_mut().zip(&inverses) {
+                    c[axis] -= f * inv[lane];
+                }
+            }
         }
     }
     finite(ctrl)
