@@ -42,11 +42,37 @@ pub(super) struct LeastSquares<'a> {
 
 /// One constraint row: coefficients on P_{base+k}, k = 0..=p, times `weight[0]` on their y and
 /// `weight[1]` on their z.
+#[derive(Clone, Copy, Default)]
 struct Row {
     base: usize,
     coeffs: SpanBasis,
     weight: [f64; 2],
     rhs: f64,
+}
+
+/// The most constraint rows: y and z at each end, and a tangent at each.
+const MAX_ROWS: usize = 6;
+
+/// The constraint rows of a system, without an allocation: one is assembled per solve.
+#[derive(Default)]
+struct Rows {
+    all: [Row; MAX_ROWS],
+    len: usize,
+}
+
+impl Rows {
+    fn push(&mut self, row: Row) {
+        self.all[self.len] = row;
+        self.len += 1;
+    }
+}
+
+impl std::ops::Deref for Rows {
+    type Target = [Row];
+
+    fn deref(&self) -> &[Row] {
+        &self.all[..self.len]
+    }
 }
 
 /// The smallest pivot of the KKT factorisation, relative to the largest, that is accepted.
@@ -67,11 +93,11 @@ impl LeastSquares<'_> {
     }
 
     /// The end-point rows (y and z at the start, then at the end) and the tangent rows.
-    fn rows(&self) -> Vec<Row> {
+    fn rows(&self) -> Rows {
         let (p, n) = (self.degree, self.n());
         let ends = [self.knots[p], self.knots[n + 1]];
         let targets = [self.q[0], self.q[self.q.len() - 1]];
-        let mut rows = Vec::with_capacity(6);
+        let mut rows = Rows::default();
         for (&uc, target) in ends.iter().zip(targets) {
             let span = basis::find_span(n, p, uc, self.knots);
             let b = basis::basis_funs(span, uc, p, self.knots);
@@ -253,9 +279,10 @@ fn solve_dense(ls: &LeastSquares<'_>, mu: f64) -> Option<Vec<Vec2>> {
 /// pivoting: the KKT systems of a section are a few dozen unknowns, solved hundreds of
 /// times per fit, where a general matrix type's allocations would cost more than the
 /// elimination.
-struct Dense {
+struct Dense<S = Vec<f64>> {
     n: usize,
-    a: Vec<f64>,
+    /// n × n entries, row-major (at the start of a larger buffer for a small matrix).
+    a: S,
 }
 
 impl Dense {
@@ -306,13 +333,15 @@ impl Dense {
         }
         out
     }
+}
 
+impl<S: AsMut<[f64]>> Dense<S> {
     /// Solves for the k right-hand sides in `b` (n × k, row-major), in place. `None` where a
     /// pivot falls below [`MIN_PIVOT_RATIO`] of the largest: singular, or so nearly that
     /// the curve would loop between the points.
     fn solve(mut self, b: &mut [f64], k: usize) -> Option<()> {
         let n = self.n;
-        let a = &mut self.a;
+        let a = &mut self.a.as_mut()[..n * n];
         let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
         for col in 0..n {
             // The last of the largest entries, as `Iterator::max_by` picks it.
@@ -403,7 +432,7 @@ fn solve_banded_n<const W: usize>(ls: &LeastSquares<'_>, mu: f64) -> Option<Vec<
     let rows = ls.rows();
     // M⁻¹c for each row's coefficient vector c, shared by the rows that have the same one
     // (the y and z rows of an end), as lanes solved in one sweep.
-    let mut of_row = [0; 6];
+    let mut of_row = [0; MAX_ROWS];
     let mut lanes = 0;
     for (r, row) in rows.iter().enumerate() {
         let shared = r > 0 && {
@@ -426,8 +455,11 @@ fn solve_banded_n<const W: usize>(ls: &LeastSquares<'_>, mu: f64) -> Option<Vec<
     let mut ctrl = atq;
     m.solve(&mut ctrl);
     let constraints = rows.len();
-    let mut schur = Dense::zeros(constraints);
-    let mut g = Vec::with_capacity(constraints);
+    let mut schur = Dense {
+        n: constraints,
+        a: [0.0; MAX_ROWS * MAX_ROWS],
+    };
+    let mut g = [0.0; MAX_ROWS];
     for (i, ri) in rows.iter().enumerate() {
         let at = |k: usize| ri.base + k;
         for (j, rj) in rows.iter().enumerate() {
@@ -439,9 +471,9 @@ fn solve_banded_n<const W: usize>(ls: &LeastSquares<'_>, mu: f64) -> Option<Vec<
             }
         }
         let free = |axis: usize| -> f64 { (0..=p).map(|k| ri.coeffs[k] * ctrl[at(k)][axis]).sum() };
-        g.push(ri.weight[0] * free(0) + ri.weight[1] * free(1) - ri.rhs);
+        g[i] = ri.weight[0] * free(0) + ri.weight[1] * free(1) - ri.rhs;
     }
-    schur.solve(&mut g, 1)?;
+    schur.solve(&mut g[..constraints], 1)?;
     for (r, row) in rows.iter().enumerate() {
         let lane = of_row[r];
         // A row on one coordinate (an end's y or z) leaves the other alone.
