@@ -104,27 +104,28 @@ pub(crate) fn newton(
     max_iter: usize,
     accuracy: f64,
 ) -> (f64, f64, bool) {
-    newton_on(
-        &mut Cursor::new(curve),
-        curve.domain(),
-        q,
-        u0,
-        max_iter,
-        accuracy,
-    )
+    let domain = curve.domain();
+    let mut cursor = Cursor::new(curve);
+    let u = u0.clamp(domain.0, domain.1);
+    let start = cursor.derivs(u);
+    let (u, f, _, converged) = newton_on(&mut cursor, domain, q, u, start, max_iter, accuracy);
+    (u, f, converged)
 }
 
-/// [`newton`] with the curve's cursor and domain.
+/// [`newton`] with the curve's cursor and domain, from u in the domain where the curve's
+/// point and derivatives are `start`. Returns (u, distance², C(u), converged). Inlined: the
+/// closest points of a run call it once per point, and its arguments are many.
+#[inline(always)]
 fn newton_on(
     curve: &mut Cursor<'_>,
     (a, b): (f64, f64),
     q: Vec2,
-    u0: f64,
+    mut u: f64,
+    start: [Vec2; 3],
     max_iter: usize,
     accuracy: f64,
-) -> (f64, f64, bool) {
-    let mut u = u0.clamp(a, b);
-    let [mut c, mut d1, mut d2] = curve.derivs(u);
+) -> (f64, f64, Vec2, bool) {
+    let [mut c, mut d1, mut d2] = start;
     let mut f = dist2(c, q);
     for iteration in 1..=max_iter {
         let r = sub(c, q);
@@ -132,7 +133,7 @@ fn newton_on(
         let speed2 = dot(d1, d1);
         let h = speed2 + dot(r, d2);
         if speed2 == 0.0 || g == 0.0 {
-            return (u, f, true);
+            return (u, f, c, true);
         }
         // Newton where the model is convex, Gauss–Newton otherwise.
         let mut step = if h > 0.0 { -g / h } else { -g / speed2 };
@@ -159,17 +160,17 @@ fn newton_on(
         }
         let Some((nu, nd, nf)) = accepted else {
             // No step improves: a minimum (possibly on the domain boundary).
-            return (u, f, true);
+            return (u, f, c, true);
         };
         let moved = (nu - u).abs() * speed2.sqrt();
         u = nu;
         [c, d1, d2] = nd;
         f = nf;
         if moved <= accuracy {
-            return (u, f, true);
+            return (u, f, c, true);
         }
     }
-    (u, f, false)
+    (u, f, c, false)
 }
 
 /// The closest point of `curve` to q, to `accuracy` (absolute): (u, distance). Newton from
@@ -198,30 +199,82 @@ pub(crate) fn nearest(curve: &BSpline, q: Vec2, guess: Option<f64>, accuracy: f6
     (u, f.sqrt())
 }
 
-/// Closest-point parameters of the interior points (the ends stay at the domain ends, where
-/// the fit's constraints hold them) and their squared distances: exact closest points, or
-/// only `newton_steps` Newton steps from the guesses.
+/// One point's projection by [`project_all`]: the parameter reached and the squared distance
+/// there, with the curve's point there and at the guess (the same bits as
+/// [`Cursor::point`] at those parameters), which the fairness check of the same curve
+/// evaluates again otherwise.
+pub(crate) struct Projection {
+    pub u: f64,
+    pub sq_error: f64,
+    pub point: Vec2,
+    pub at_guess: Vec2,
+}
+
+/// Closest-point projections of the interior points by `newton_steps` Newton steps from
+/// the guesses (the ends stay at the domain ends, where the fit's constraints hold them),
+/// handed to `each` in order.
+pub(crate) fn project_all(
+    curve: &BSpline,
+    q: &[Vec2],
+    guesses: &[f64],
+    newton_steps: usize,
+    accuracy: f64,
+    mut each: impl FnMut(Projection),
+) {
+    let m = q.len() - 1;
+    let (a, b) = curve.domain();
+    // The points are in order along the curve: each one's search starts where the last ended.
+    let mut cursor = Cursor::new(curve);
+    for (j, (&qj, &g)) in q.iter().zip(guesses).enumerate() {
+        // Where the search starts: the domain's end for an end point, else the guess, kept in
+        // the domain.
+        let start = if j == 0 {
+            a
+        } else if j == m {
+            b
+        } else {
+            g.clamp(a, b)
+        };
+        let (u, sq_error, point, at_start) = if j == 0 || j == m {
+            let c = cursor.point(start);
+            (start, dist2(c, qj), c, c)
+        } else {
+            let d = cursor.derivs(start);
+            let (u, f, c, _) = newton_on(&mut cursor, (a, b), qj, start, d, newton_steps, accuracy);
+            (u, f, c, d[0])
+        };
+        // The point at the start is the one at the guess unless the guess was moved there.
+        let at_guess = if start.to_bits() == g.to_bits() {
+            at_start
+        } else {
+            cursor.point(g)
+        };
+        each(Projection {
+            u,
+            sq_error,
+            point,
+            at_guess,
+        });
+    }
+}
+
+/// The exact closest-point parameters of the interior points from the guesses (the ends stay
+/// at the domain ends) and their squared distances.
 pub(crate) fn nearest_all(
     curve: &BSpline,
     q: &[Vec2],
     guesses: &[f64],
-    newton_steps: Option<usize>,
     accuracy: f64,
 ) -> (Vec<f64>, Vec<f64>) {
     let m = q.len() - 1;
     let (a, b) = curve.domain();
     let mut params = Vec::with_capacity(q.len());
     let mut errs = Vec::with_capacity(q.len());
-    // The points are in order along the curve: each one's search starts where the last ended.
-    let mut cursor = Cursor::new(curve);
     for (j, (&qj, &g)) in q.iter().zip(guesses).enumerate() {
         let (u, d2) = if j == 0 {
-            (a, dist2(cursor.point(a), qj))
+            (a, dist2(curve.point(a), qj))
         } else if j == m {
-            (b, dist2(cursor.point(b), qj))
-        } else if let Some(steps) = newton_steps {
-            let (u, f, _) = newton_on(&mut cursor, (a, b), qj, g, steps, accuracy);
-            (u, f)
+            (b, dist2(curve.point(b), qj))
         } else {
             let (u, d) = nearest(curve, qj, Some(g), accuracy);
             (u, d * d)

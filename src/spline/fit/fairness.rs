@@ -95,17 +95,38 @@ impl Fairness {
     /// the points, not through them, and the chord of two close points can point anywhere
     /// within their errors. The first fault found is returned.
     pub(super) fn check(&self, curve: &BSpline, u: &[f64]) -> Result<(), Fault> {
+        self.check_with(curve, u, |at, j| at.point(u[j]))
+    }
+
+    /// [`Fairness::check`] with the curve's points at u already known: `points[j]` is C(u_j),
+    /// bit for bit as [`Cursor::point`] evaluates it.
+    pub(super) fn check_at(
+        &self,
+        curve: &BSpline,
+        u: &[f64],
+        points: &[Vec2],
+    ) -> Result<(), Fault> {
+        self.check_with(curve, u, |_, j| points[j])
+    }
+
+    /// [`Fairness::check`] with C(u_j) from `point`.
+    fn check_with(
+        &self,
+        curve: &BSpline,
+        u: &[f64],
+        mut point: impl FnMut(&mut Cursor<'_>, usize) -> Vec2,
+    ) -> Result<(), Fault> {
         // The curve's turning, ∫κ ds, by Gauss–Legendre over each interval.
         let mut reversals = Reversals::default();
         let (nodes, weights) = gauss::rule(4);
         // Consecutive evaluations are close: mostly in the segment of the one before.
         let mut at = Cursor::new(curve);
-        let mut b = at.point(u[0]);
+        let mut b = point(&mut at, 0);
         for (j, uw) in u.windows(2).enumerate() {
             let between = (j, j + 1);
             let fault = |defect| Err(Fault { defect, between });
             let a = b;
-            b = at.point(uw[1]);
+            b = point(&mut at, j + 1);
             let d = sub(b, a);
             let len2 = dot(d, d);
             if len2 == 0.0 {

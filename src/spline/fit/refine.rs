@@ -4,7 +4,7 @@
 use super::kkt::solve_curve;
 use super::run::{Candidate, REPARAM_NEWTON_STEPS, Run};
 use crate::spline::FitError;
-use crate::spline::nearest::nearest_all;
+use crate::spline::nearest::project_all;
 
 /// Relative RMS improvement below which the reparameterization stops.
 pub const REPARAM_MIN_IMPROVEMENT: f64 = 5e-3;
@@ -32,6 +32,12 @@ pub(super) fn refine(
     let floor = (1e-10 * run.size).powi(2) * q.len() as f64;
     let (a, b) = fit.curve.domain();
     let mut omega = OVER_RELAXATION;
+    // A step's parameters, projections and points, kept from step to step (and swapped with
+    // the candidate's where a step is taken).
+    let n = q.len();
+    let mut next = Vec::with_capacity(n);
+    let (mut params, mut sq_errors) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    let mut points = Vec::with_capacity(n);
     while fit.iterations < max_steps {
         let old = fit.sum_sq();
         if old <= floor || done.is_some_and(|d| d(fit)) {
@@ -39,36 +45,50 @@ pub(super) fn refine(
         }
         fit.iterations += 1;
         let last = q.len() - 1;
-        let next: Vec<f64> = fit
-            .fitted_at
-            .iter()
-            .zip(&fit.params)
-            .enumerate()
-            .map(|(j, (&u, &p))| {
-                if j == 0 || j == last {
-                    p
-                } else {
-                    (u + omega * (p - u)).clamp(a, b)
-                }
-            })
-            .collect();
+        next.clear();
+        next.extend(
+            fit.fitted_at
+                .iter()
+                .zip(&fit.params)
+                .enumerate()
+                .map(|(j, (&u, &p))| {
+                    if j == 0 || j == last {
+                        p
+                    } else {
+                        (u + omega * (p - u)).clamp(a, b)
+                    }
+                }),
+        );
         let curve = solve_curve(&run.problem(&next, fit.curve.knots(), fit.penalty))?;
-        let (params, sq_errors) =
-            nearest_all(&curve, q, &next, Some(REPARAM_NEWTON_STEPS), run.accuracy());
+        params.clear();
+        sq_errors.clear();
+        points.clear();
+        project_all(
+            &curve,
+            q,
+            &next,
+            REPARAM_NEWTON_STEPS,
+            run.accuracy(),
+            |p| {
+                params.push(p.u);
+                sq_errors.push(p.sq_error);
+                points.push(p.point);
+            },
+        );
         let new: f64 = sq_errors.iter().sum();
         // Compare RMS values (square roots of the sums).
         let improvement = 1.0 - (new / old).sqrt();
         let verdict = if new < old {
-            Some(run.check(&curve, &params))
+            Some(run.check(&curve, &params, &points))
         } else {
             None
         };
         match verdict {
             Some(Ok(())) => {
                 fit.curve = curve;
-                fit.fitted_at = next;
-                fit.params = params;
-                fit.sq_errors = sq_errors;
+                std::mem::swap(&mut fit.fitted_at, &mut next);
+                std::mem::swap(&mut fit.params, &mut params);
+                std::mem::swap(&mut fit.sq_errors, &mut sq_errors);
                 fit.fairness = Ok(());
             }
             _ if omega > 1.0 => {

@@ -6,7 +6,7 @@ use super::kkt::{LeastSquares, Penalty};
 use super::note::Defect;
 use crate::geom::{Vec2, dot};
 use crate::spline::curve::BSpline;
-use crate::spline::nearest::nearest_all;
+use crate::spline::nearest::{nearest_all, project_all};
 
 /// Newton steps per point in one reparameterization step: the outer iteration converges
 /// only linearly, so polishing every projection to round-off there is wasted work.
@@ -75,9 +75,10 @@ impl Run<'_> {
         }
     }
 
-    /// The fairness check, plus the tangent joins left and arrived at along their direction
-    /// (the constraint fixes the line, not the sense).
-    pub(super) fn check(&self, curve: &BSpline, u: &[f64]) -> Result<(), Fault> {
+    /// The fairness check at u, where the curve's points are `points`, plus the tangent joins
+    /// left and arrived at along their direction (the constraint fixes the line, not the
+    /// sense).
+    pub(super) fn check(&self, curve: &BSpline, u: &[f64], points: &[Vec2]) -> Result<(), Fault> {
         let (a, b) = curve.domain();
         let last = u.len() - 1;
         for (t, (at, between)) in self
@@ -94,7 +95,7 @@ impl Run<'_> {
                 });
             }
         }
-        self.fairness.check(curve, u)
+        self.fairness.check_at(curve, u, points)
     }
 }
 
@@ -139,14 +140,22 @@ impl Candidate {
         start: Start,
         penalty: Penalty,
     ) -> Self {
-        let (params, sq_errors) = nearest_all(
+        let n = run.q.len();
+        let (mut params, mut sq_errors) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        let mut at_u = Vec::with_capacity(n);
+        project_all(
             &curve,
             run.q,
             &u,
-            Some(REPARAM_NEWTON_STEPS),
+            REPARAM_NEWTON_STEPS,
             run.accuracy(),
+            |p| {
+                params.push(p.u);
+                sq_errors.push(p.sq_error);
+                at_u.push(p.at_guess);
+            },
         );
-        let fairness = run.check(&curve, &u);
+        let fairness = run.check(&curve, &u, &at_u);
         Candidate {
             curve,
             fitted_at: u,
@@ -175,8 +184,7 @@ impl Candidate {
     /// The errors at the exact closest points of the curve, which are what the RMS and the
     /// largest error are reported at.
     pub(super) fn finish(&mut self, run: &Run<'_>) {
-        let (params, sq_errors) =
-            nearest_all(&self.curve, run.q, &self.params, None, run.accuracy());
+        let (params, sq_errors) = nearest_all(&self.curve, run.q, &self.params, run.accuracy());
         self.params = params;
         self.sq_errors = sq_errors;
     }
