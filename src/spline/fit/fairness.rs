@@ -32,6 +32,9 @@ const OVERSHOOT_SHARE: f64 = 2.0;
 /// round-off only, relative to the section's size.
 const CENTRELINE_ROUND_OFF: f64 = 1e-12;
 
+/// Gauss nodes per interval between points for the fairness check's length and turning.
+const CHECK_NODES: usize = 4;
+
 /// Where and how a curve fails the fairness check: between points `between.0` and
 /// `between.1` of the run (indices into its points).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -118,7 +121,13 @@ impl Fairness {
     ) -> Result<(), Fault> {
         // The curve's turning, ∫κ ds, by Gauss–Legendre over each interval.
         let mut reversals = Reversals::default();
-        let (nodes, weights) = gauss::rule(4);
+        let (nodes, weights) = gauss::rule(CHECK_NODES);
+        // As arrays, the loop over the nodes unrolls.
+        let rule = "the rule has as many nodes as asked for";
+        let (nodes, weights): (&[f64; CHECK_NODES], &[f64; CHECK_NODES]) = (
+            nodes.try_into().expect(rule),
+            weights.try_into().expect(rule),
+        );
         // Consecutive evaluations are close: mostly in the segment of the one before.
         let mut at = Cursor::new(curve);
         let mut b = point(&mut at, 0);
