@@ -141,7 +141,24 @@ impl Fairness {
             if len2 == 0.0 {
                 continue;
             }
+            let (lo, hi) = (uw[0].min(uw[1]), uw[0].max(uw[1]));
+            let half = 0.5 * (hi - lo);
+            // The derivatives at the Gauss nodes and the midpoint's point, evaluated in
+            // increasing parameter (the nodes increase, symmetric about the midpoint) so that
+            // the cursor only moves forward, not back and forth across a knot. The tests below
+            // keep their order.
+            let mut ders = [[[0.0; 2]; 2]; CHECK_NODES];
+            let mut node = |at: &mut Cursor<'_>, k: usize| {
+                let [_, d1, d2] = at.derivs(lo + half * (nodes[k] + 1.0));
+                ders[k] = [d1, d2];
+            };
+            for k in 0..CHECK_NODES / 2 {
+                node(&mut at, k);
+            }
             let c = at.point(0.5 * (uw[0] + uw[1]));
+            for k in CHECK_NODES / 2..CHECK_NODES {
+                node(&mut at, k);
+            }
             let r = sub(c, a);
             let s = (dot(r, d) / len2).clamp(0.0, 1.0);
             let off = [r[0] - s * d[0], r[1] - s * d[1]];
@@ -150,12 +167,9 @@ impl Fairness {
             }
             // A rough length is enough to tell a loop from a fair arc. On the way, the curve
             // must keep moving forward along the chord: a tangent turned against it is a hook.
-            let (lo, hi) = (uw[0].min(uw[1]), uw[0].max(uw[1]));
             let sign = if uw[1] >= uw[0] { 1.0 } else { -1.0 };
-            let half = 0.5 * (hi - lo);
             let mut arc = 0.0;
-            for (x, w) in nodes.iter().zip(weights) {
-                let [_, d1, d2] = at.derivs(lo + half * (x + 1.0));
+            for (&[d1, d2], w) in ders.iter().zip(weights) {
                 if !(sign * dot(d1, d) > 0.0) {
                     return fault(Defect::Hook);
                 }
