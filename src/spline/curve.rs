@@ -501,17 +501,19 @@ impl BSpline {
         }
     }
 
-    /// The knots U_{span−p+1..=span+p} that de Boor's algorithm on knot span `span` reads.
-    fn span_knots(&self, span: usize) -> &[f64] {
-        let p = self.degree;
-        &self.knots[span + 1 - p..=span + p]
+    /// The knots U_{span−P+1..=span+P} that de Boor's algorithm of degree P on knot span
+    /// `span` reads.
+    #[inline(always)]
+    fn span_knots<const P: usize>(&self, span: usize) -> &[f64] {
+        &self.knots[span + 1 - P..=span + P]
     }
 
-    /// The control points of knot span `span`: level 0 of de Boor's algorithm there.
-    fn span_control(&self, span: usize) -> [Vec2; M] {
-        let p = self.degree;
+    /// The control points of knot span `span`: level 0 of de Boor's algorithm of degree P
+    /// there (a copy of constant length, inline instead of a call to memcpy).
+    #[inline(always)]
+    fn span_control<const P: usize>(&self, span: usize) -> [Vec2; M] {
         let mut d = [[0.0; 2]; M];
-        d[..=p].copy_from_slice(&self.control[span - p..=span]);
+        d[..=P].copy_from_slice(&self.control[span - P..=span]);
         d
     }
 
@@ -523,8 +525,8 @@ impl BSpline {
 
     /// BSpline::blossom for degree P.
     fn blossom_n<const P: usize>(&self, span: usize, args: &[f64]) -> Vec2 {
-        let k = self.span_knots(span);
-        let mut d = self.span_control(span);
+        let k = self.span_knots::<P>(span);
+        let mut d = self.span_control::<P>(span);
         for (r, &t) in args.iter().enumerate().take(P) {
             de_boor_level::<P>(k, r + 1, t, &mut d);
         }
@@ -539,12 +541,15 @@ impl BSpline {
     fn extract_segments_n<const P: usize>(&self) -> Vec<Segment> {
         let n = self.control.len() - 1;
         let mut out = Vec::with_capacity(n + 1 - P);
+        // The weights of the levels at u1 of the span before, when it was not empty.
+        let mut before: Option<[[f64; M]; M]> = None;
         for span in P..=n {
             let (u0, u1) = (self.knots[span], self.knots[span + 1]);
             if u1 <= u0 {
+                before = None;
                 continue;
             }
-            let k = self.span_knots(span);
+            let k = self.span_knots::<P>(span);
             // Bézier point i is the blossom at (u0^(p−i), u1^i): p − i levels of de Boor's
             // algorithm at u0, then i at u1. The levels at u0 are shared: from b_p down to b_0,
             // one more of them each time, and each point goes on from there at u1.
@@ -555,12 +560,31 @@ impl BSpline {
             for (r, alpha) in alpha_u1.iter_mut().enumerate().take(P + 1).skip(1) {
                 *alpha = de_boor_weights::<P>(k, r, u1);
             }
-            let mut at_u0 = self.span_control(span);
+            // This span's u0 is the span before's u1, and its knots are those shifted by one:
+            // its weight j at u0 is the same quotient of the same numbers as weight j + 1 there
+            // at u1. Only the last weight of each level is new.
+            let mut alpha_u0 = [[0.0; M]; M];
+            for (r, alpha) in alpha_u0.iter_mut().enumerate().take(P + 1).skip(1) {
+                *alpha = match &before {
+                    Some(b) => {
+                        let mut a = [0.0; M];
+                        for j in 1..P {
+                            if j >= r {
+                                a[j] = b[r][j + 1];
+                            }
+                        }
+                        a[P] = de_boor_weight::<P>(k, r, P, u0);
+                        a
+                    }
+                    None => de_boor_weights::<P>(k, r, u0),
+                };
+            }
+            let mut at_u0 = self.span_control::<P>(span);
             for i in (0..P + 1).rev() {
                 // at_u0 holds level p − i.
                 let from = P - i;
                 if from > 0 {
-                    de_boor_level::<P>(k, from, u0, &mut at_u0);
+                    de_boor_blend::<P>(from, &alpha_u0[from], &mut at_u0);
                 }
                 let mut d = at_u0;
                 // Levels from + 1..=p, with a constant trip count so that the loops unroll.
@@ -572,6 +596,7 @@ impl BSpline {
                 bez[i] = d[P];
             }
             out.push(Segment::from_bezier::<P>(u0, u1, bez));
+            before = Some(alpha_u1);
         }
         out
     }
@@ -644,12 +669,18 @@ fn de_boor_weights<const P: usize>(k: &[f64], r: usize, t: f64) -> [f64; M] {
     // j = r..=P, with a constant trip count so that the loop unrolls.
     for (j, a) in alpha.iter_mut().enumerate().take(P + 1).skip(1) {
         if j >= r {
-            let lo = k[j - 1];
-            let hi = k[P + j - r];
-            *a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
+            *a = de_boor_weight::<P>(k, r, j, t);
         }
     }
     alpha
+}
+
+/// Weight j of de_boor_weights.
+#[inline(always)]
+fn de_boor_weight<const P: usize>(k: &[f64], r: usize, j: usize, t: f64) -> f64 {
+    let lo = k[j - 1];
+    let hi = k[P + j - r];
+    if hi > lo { (t - lo) / (hi - lo) } else { 0.0 }
 }
 
 /// Level r of de_boor_level with its weights `alpha` given.
