@@ -178,7 +178,17 @@ impl Segment {
 
     /// Arc length over local [t0, t1], adaptive Gauss–Legendre to `abs_tol`.
     pub fn length_between(&self, p: usize, t0: f64, t1: f64, abs_tol: f64) -> f64 {
-        gauss::integrate_adaptive(t0, t1, abs_tol, 12, &mut |t| self.speed_local(p, t))
+        by_degree!(p, Segment::length_n(self, t0, t1, abs_tol))
+    }
+
+    /// length_between for degree P: one dispatch on the degree for all the nodes of all the
+    /// pieces, and the speed inline.
+    #[inline(always)]
+    fn length_n<const P: usize>(&self, t0: f64, t1: f64, abs_tol: f64) -> f64 {
+        gauss::integrate_adaptive(t0, t1, abs_tol, 12, &mut |t| {
+            let d = self.tangent_n::<P>(t);
+            (d[0] * d[0] + d[1] * d[1]).sqrt()
+        })
     }
 
     /// ∫ y dz over local [t0, t1] (exact: the integrand has degree 2p − 1).

@@ -42,6 +42,23 @@ pub fn integrate(n: usize, a: f64, b: f64, mut f: impl FnMut(f64) -> f64) -> f64
     sum * half
 }
 
+/// integrate with the N-point rule, N a constant so that the loop over the nodes unrolls.
+#[inline(always)]
+fn integrate_n<const N: usize>(a: f64, b: f64, mut f: impl FnMut(f64) -> f64) -> f64 {
+    let (x, w) = rule(N);
+    let (x, w): (&[f64; N], &[f64; N]) = (
+        x.try_into().expect("the rule has N nodes"),
+        w.try_into().expect("the rule has N weights"),
+    );
+    let half = 0.5 * (b - a);
+    let mid = 0.5 * (a + b);
+    let mut sum = 0.0;
+    for (xi, wi) in x.iter().zip(w) {
+        sum += wi * f(mid + half * xi);
+    }
+    sum * half
+}
+
 /// Adaptive Gauss–Legendre: splits [a, b] until the 8-node and 16-node estimates of each
 /// piece agree to `abs_tol` (shared among pieces by length) or to round-off, with at most
 /// `max_depth` halvings.
@@ -52,8 +69,8 @@ pub fn integrate_adaptive(
     max_depth: u32,
     f: &mut impl FnMut(f64) -> f64,
 ) -> f64 {
-    let coarse = integrate(8, a, b, &mut *f);
-    let fine = integrate(16, a, b, &mut *f);
+    let coarse = integrate_n::<8>(a, b, &mut *f);
+    let fine = integrate_n::<16>(a, b, &mut *f);
     if (fine - coarse).abs() <= abs_tol.max(8.0 * f64::EPSILON * fine.abs()) || max_depth == 0 {
         return fine;
     }
