@@ -78,7 +78,13 @@ pub fn circle_tangent(a: Vec2, b: Vec2, c: Vec2) -> Vec2 {
     // from chord a→c.
     let u = unit(sub(b, a)).unwrap_or([1.0, 0.0]);
     let v = unit(sub(c, b)).unwrap_or(u);
-    let w = unit(sub(c, a)).unwrap_or(u);
+    circle_tangent_of_chords(u, v, unit(sub(c, a)).unwrap_or(u))
+}
+
+/// [`circle_tangent`] from the unit directions of the chords a→b (`u`), b→c (`v`) and a→c
+/// (`w`), for a caller that has the first two already (each chord of a polyline is the
+/// second of one point and the first of the next).
+pub(crate) fn circle_tangent_of_chords(u: Vec2, v: Vec2, w: Vec2) -> Vec2 {
     let (s, co) = turn(w, v).sin_cos();
     unit([u[0] * co - u[1] * s, u[0] * s + u[1] * co]).unwrap_or(w)
 }

@@ -652,11 +652,11 @@ impl BSpline {
         let mut knots = vec![segments[0].u0; p + 1];
         let mut control = vec![segments[0].bezier[0]];
         for (k, seg) in segments.iter().enumerate() {
-            let mut b = seg.bezier[..=own].to_vec();
-            while b.len() < p + 1 {
-                b = elevate_bezier(&b);
+            let mut b = seg.bezier;
+            for r in own..p {
+                elevate_bezier(&mut b, r);
             }
-            control.extend_from_slice(&b[1..]);
+            control.extend_from_slice(&b[1..=p]);
             let copies = if k + 1 == segments.len() { p + 1 } else { p };
             knots.extend(std::iter::repeat_n(seg.u1, copies));
         }
@@ -709,20 +709,18 @@ fn de_boor_blend<const P: usize>(r: usize, alpha: &[f64; M], d: &mut [Vec2; M]) 
     }
 }
 
-/// The same Bézier segment one degree higher (exact).
-pub(crate) fn elevate_bezier(b: &[Vec2]) -> Vec<Vec2> {
-    let r = b.len() - 1;
-    let mut out = Vec::with_capacity(r + 2);
-    out.push(b[0]);
-    for i in 1..=r {
+/// The Bézier segment of degree r in `b[..=r]` one degree higher (exact), in place in
+/// `b[..=r + 1]`.
+pub(crate) fn elevate_bezier(b: &mut [Vec2], r: usize) {
+    b[r + 1] = b[r];
+    // From the end down, so that b[i − 1] is still the old point.
+    for i in (1..=r).rev() {
         let a = i as f64 / (r + 1) as f64;
-        out.push([
+        b[i] = [
             a * b[i - 1][0] + (1.0 - a) * b[i][0],
             a * b[i - 1][1] + (1.0 - a) * b[i][1],
-        ]);
+        ];
     }
-    out.push(b[r]);
-    out
 }
 
 #[cfg(test)]

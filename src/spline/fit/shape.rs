@@ -11,7 +11,8 @@
 //! join it leaves along the given direction. As a B-spline its interior knots have
 //! multiplicity p (collinear control points at the joins), degree-elevated where p > 3.
 
-use crate::geom::{Vec2, along, circle_tangent, dist, dot, sub, turn, unit};
+use crate::geom::{Vec2, along, circle_tangent_of_chords, dist, dot, sub, turn, unit};
+use crate::spline::basis::MAX_DEGREE;
 use crate::spline::curve::{BSpline, elevate_bezier};
 
 /// The shape-preserving curve through `q` (distinct points) of degree `degree` (1: the
@@ -27,11 +28,19 @@ pub(super) fn shape_preserving(q: &[Vec2], tangents: [Option<Vec2>; 2], degree: 
     let p = degree.max(3);
     let chords: Vec<Vec2> = q.windows(2).map(|w| sub(w[1], w[0])).collect();
     let mut t = vec![[0.0; 2]; m + 1];
+    // The circle tangent at each interior point, each chord's direction found once for the
+    // points at both its ends.
+    let mut incoming = unit(chords[0]);
     for j in 1..m {
+        let outgoing = unit(chords[j]);
+        let u = incoming.unwrap_or([1.0, 0.0]);
+        let v = outgoing.unwrap_or(u);
+        let w = unit(sub(q[j + 1], q[j - 1])).unwrap_or(u);
         t[j] = within(
-            circle_tangent(q[j - 1], q[j], q[j + 1]),
+            circle_tangent_of_chords(u, v, w),
             &[chords[j - 1], chords[j]],
         );
+        incoming = outgoing;
     }
     // A free end mirrors its neighbour's tangent about the chord, as on a circle.
     let mirrored = |chord: Vec2, other: Vec2| {
@@ -53,18 +62,21 @@ pub(super) fn shape_preserving(q: &[Vec2], tangents: [Option<Vec2>; 2], degree: 
         }
     };
     // Cubic Bézier segments, elevated to degree p.
-    let mut control = vec![q[0]];
+    let mut control = Vec::with_capacity(m * p + 1);
+    control.push(q[0]);
     for j in 0..m {
         let (a, b, c) = (q[j], q[j + 1], chords[j]);
         let h0 = handle(c, t[j], a, b);
         let h1 = handle(c, t[j + 1], b, a);
-        let mut seg = vec![a, along(a, t[j], h0), along(b, t[j + 1], -h1), b];
-        while seg.len() < p + 1 {
-            seg = elevate_bezier(&seg);
+        let mut seg = [[0.0; 2]; MAX_DEGREE + 1];
+        seg[..4].copy_from_slice(&[a, along(a, t[j], h0), along(b, t[j + 1], -h1), b]);
+        for r in 3..p {
+            elevate_bezier(&mut seg, r);
         }
-        control.extend_from_slice(&seg[1..]);
+        control.extend_from_slice(&seg[1..=p]);
     }
-    let mut knots = vec![0.0; p + 1];
+    let mut knots = Vec::with_capacity(control.len() + p + 1);
+    knots.extend(std::iter::repeat_n(0.0, p + 1));
     let mut acc = 0.0;
     for &hj in &h[..m - 1] {
         acc += hj;
@@ -167,9 +179,12 @@ mod tests {
     #[test]
     fn elevation_keeps_the_curve() {
         let b = vec![[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]];
-        let up = elevate_bezier(&elevate_bezier(&b));
+        let mut up = [[0.0; 2]; 6];
+        up[..4].copy_from_slice(&b);
+        elevate_bezier(&mut up, 3);
+        elevate_bezier(&mut up, 4);
         let c3 = BSpline::new(3, BSpline::clamped_knots(4, 3), b).unwrap();
-        let c5 = BSpline::new(5, BSpline::clamped_knots(6, 5), up).unwrap();
+        let c5 = BSpline::new(5, BSpline::clamped_knots(6, 5), up.to_vec()).unwrap();
         for k in 0..=10 {
             let t = k as f64 / 10.0;
             let (p, r) = (c3.point(t), c5.point(t));
