@@ -29,25 +29,6 @@ pub(crate) fn find_span(n: usize, p: usize, u: f64, knots: &[f64]) -> usize {
     low
 }
 
-/// Calls `$f::<P>(args)` with the degree p as a constant, so that the recursions unroll and
-/// their scratch arrays stay in registers: the basis is evaluated for every point in every
-/// least-squares solve. A degree above [`MAX_DEGREE`] panics, as indexing the scratch did.
-macro_rules! by_degree {
-    ($p:expr, $f:ident($($arg:expr),*)) => {
-        match $p {
-            0 => $f::<0>($($arg),*),
-            1 => $f::<1>($($arg),*),
-            2 => $f::<2>($($arg),*),
-            3 => $f::<3>($($arg),*),
-            4 => $f::<4>($($arg),*),
-            5 => $f::<5>($($arg),*),
-            6 => $f::<6>($($arg),*),
-            7 => $f::<7>($($arg),*),
-            p => panic!("degree {p} above MAX_DEGREE"),
-        }
-    };
-}
-
 /// The p + 1 non-zero basis functions N_{span−p..=span}(u) (A2.2).
 pub(crate) fn basis_funs(span: usize, u: f64, p: usize, knots: &[f64]) -> SpanBasis {
     by_degree!(p, basis_funs_n(span, u, knots))

@@ -29,23 +29,6 @@ pub struct Segment {
     hodograph: [Vec2; M],
 }
 
-/// Calls `$ty::$f::<P>(args)` with the degree as a constant, so that the loops over it unroll:
-/// evaluation is the innermost loop of fitting, resampling and hydrostatics, and the segments
-/// are rebuilt for every least-squares solve.
-macro_rules! by_degree {
-    ($p:expr, $ty:ident::$f:ident($($arg:expr),*)) => {
-        match $p {
-            1 => $ty::$f::<1>($($arg),*),
-            2 => $ty::$f::<2>($($arg),*),
-            3 => $ty::$f::<3>($($arg),*),
-            4 => $ty::$f::<4>($($arg),*),
-            5 => $ty::$f::<5>($($arg),*),
-            6 => $ty::$f::<6>($($arg),*),
-            _ => $ty::$f::<7>($($arg),*),
-        }
-    };
-}
-
 impl Segment {
     fn new(u0: f64, u1: f64, bezier: [Vec2; M], p: usize) -> Segment {
         by_degree!(p, Segment::from_bezier(u0, u1, bezier))

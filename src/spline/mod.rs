@@ -3,6 +3,26 @@
 //!
 //! Nothing here knows about hull files or the UI; every function takes points and settings.
 
+/// Calls `f::<P>(args)` (`f` a function or a path to one, such as `Segment::point_n`) with
+/// the degree p as a constant, so that the loops over the degree unroll and their scratch
+/// arrays stay in registers: basis functions and curve evaluation are the innermost loops of
+/// fitting, resampling and hydrostatics. A degree above [`basis::MAX_DEGREE`] panics.
+macro_rules! by_degree {
+    ($p:expr, $($f:ident)::+ ($($arg:expr),*)) => {
+        match $p {
+            0 => $($f)::+::<0>($($arg),*),
+            1 => $($f)::+::<1>($($arg),*),
+            2 => $($f)::+::<2>($($arg),*),
+            3 => $($f)::+::<3>($($arg),*),
+            4 => $($f)::+::<4>($($arg),*),
+            5 => $($f)::+::<5>($($arg),*),
+            6 => $($f)::+::<6>($($arg),*),
+            7 => $($f)::+::<7>($($arg),*),
+            p => panic!("degree {p} above MAX_DEGREE"),
+        }
+    };
+}
+
 pub(crate) mod arclength;
 pub(crate) mod basis;
 pub(crate) mod curve;
