@@ -290,11 +290,17 @@ impl BSpline {
                 found: knots.len(),
             });
         }
-        if knots.iter().any(|k| !k.is_finite()) || control.iter().flatten().any(|c| !c.is_finite())
+        // Knots in order (NaN is in order with nothing) between finite ends are all finite:
+        // one pass then checks both, and only a bad knot vector is looked at again to tell
+        // which error it is (a non-finite value before a decrease).
+        let ends_finite = knots[0].is_finite() && knots[knots.len() - 1].is_finite();
+        let valid_knots = ends_finite && knots.windows(2).all(|w| w[0] <= w[1]);
+        if (!valid_knots && knots.iter().any(|k| !k.is_finite()))
+            || control.iter().flatten().any(|c| !c.is_finite())
         {
             return Err(SplineError::NonFinite);
         }
-        if knots.windows(2).any(|w| w[1] < w[0]) {
+        if !valid_knots && knots.windows(2).any(|w| w[1] < w[0]) {
             return Err(SplineError::KnotsDecrease);
         }
         let n = control.len() - 1;
@@ -723,6 +729,29 @@ mod tests {
             BSpline::uniform_knots(ctrl.len(), p)
         };
         BSpline::new(p, knots, ctrl).unwrap()
+    }
+
+    #[test]
+    fn bad_knots_and_control_points_are_told_apart() {
+        let ctrl = vec![[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]];
+        let new = |knots: Vec<f64>, ctrl: Vec<Vec2>| BSpline::new(2, knots, ctrl).err();
+        let inf = f64::INFINITY;
+        assert_eq!(new(vec![0.0, 0.0, 0.0, 1.0, 1.0, 1.0], ctrl.clone()), None);
+        for knots in [
+            vec![0.0, 0.0, f64::NAN, 1.0, 1.0, 1.0],
+            vec![0.0, 0.0, inf, 1.0, 1.0, 1.0],
+            vec![-inf, 0.0, 0.0, 1.0, 1.0, 1.0],
+            vec![0.0, 0.0, 0.0, 1.0, 1.0, inf],
+            // A non-finite value is told before a decrease.
+            vec![0.0, 0.5, 0.0, 1.0, f64::NAN, 1.0],
+        ] {
+            assert_eq!(new(knots, ctrl.clone()), Some(SplineError::NonFinite));
+        }
+        let knots = vec![0.0, 0.0, 0.0, 1.0, 1.0, 1.0];
+        let bad = vec![[0.0, 0.0], [1.0, f64::NAN], [2.0, 0.0]];
+        assert_eq!(new(knots, bad), Some(SplineError::NonFinite));
+        let decreasing = vec![0.0, 0.0, 0.6, 0.5, 1.0, 1.0];
+        assert_eq!(new(decreasing, ctrl), Some(SplineError::KnotsDecrease));
     }
 
     #[test]
