@@ -712,9 +712,119 @@ pub(crate) fn elevate_bezier(b: &mut [Vec2], r: usize) {
     }
 }
 
+/// Evaluates a curve at parameters that move little from one call to the next, as Newton's
+/// iterates and a run's ordered points do: the segment last found is tried first, and only a
+/// parameter outside it is searched for, from there. The results are those of
+/// [`BSpline::point`] and [`BSpline::derivs`], bit for bit.
+pub(crate) struct Cursor<'a> {
+    curve: &'a BSpline,
+    degree: usize,
+    /// The segment last found, and its index.
+    segment: &'a Segment,
+    index: usize,
+    /// The parameters that [`BSpline::locate`] puts in `segment`: from its start (−∞ for the
+    /// first segment) to the next one's (+∞ for the last), excluded.
+    from: f64,
+    until: f64,
+}
+
+impl<'a> Cursor<'a> {
+    /// A cursor on `curve`, at its first segment.
+    pub(crate) fn new(curve: &'a BSpline) -> Self {
+        Cursor::at(curve, 0)
+    }
+
+    fn at(curve: &'a BSpline, i: usize) -> Self {
+        let segs = curve.segments();
+        Cursor {
+            curve,
+            degree: curve.degree(),
+            segment: &segs[i],
+            index: i,
+            from: if i == 0 {
+                f64::NEG_INFINITY
+            } else {
+                segs[i].u0
+            },
+            until: segs.get(i + 1).map_or(f64::INFINITY, |s| s.u0),
+        }
+    }
+
+    /// The segment containing u and the local t, as [`BSpline::locate`] finds them.
+    #[inline(always)]
+    fn locate(&mut self, u: f64) -> (&'a Segment, f64) {
+        if !(self.from <= u && u < self.until) {
+            *self = Cursor::at(self.curve, self.walk(u));
+        }
+        let s = self.segment;
+        (s, (u - s.u0) / (s.u1 - s.u0))
+    }
+
+    /// The index of the segment that [`BSpline::locate`] finds for u, by a walk from the
+    /// current one (u is mostly in the next or the one before): the last segment that does
+    /// not start after u, or the first. A NaN goes to the last, as it does in the bisection.
+    fn walk(&self, u: f64) -> usize {
+        let segs = self.curve.segments();
+        let mut i = self.index;
+        while i + 1 < segs.len() && !(u < segs[i + 1].u0) {
+            i += 1;
+        }
+        while i > 0 && u < segs[i].u0 {
+            i -= 1;
+        }
+        i
+    }
+
+    /// C(u).
+    #[inline]
+    pub(crate) fn point(&mut self, u: f64) -> Vec2 {
+        let (s, t) = self.locate(u);
+        s.point_local(self.degree, t)
+    }
+
+    /// C(u), C'(u) and C''(u), derivatives with respect to u.
+    #[inline(always)]
+    pub(crate) fn derivs(&mut self, u: f64) -> [Vec2; 3] {
+        let (s, t) = self.locate(u);
+        let [c, d1, d2] = s.derivs_local(self.degree, t);
+        let h = 1.0 / (s.u1 - s.u0);
+        [c, [d1[0] * h, d1[1] * h], [d2[0] * h * h, d2[1] * h * h]]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_cursor_evaluates_as_the_curve_does_bit_for_bit() {
+        let curve = BSpline::new(
+            3,
+            vec![0.0, 0.0, 0.0, 0.0, 0.2, 0.5, 0.5, 0.7, 1.0, 1.0, 1.0, 1.0],
+            vec![
+                [0.0, 0.0],
+                [1.0, 0.3],
+                [1.2, 1.0],
+                [2.0, 1.1],
+                [2.5, 0.4],
+                [3.0, 2.0],
+                [3.1, 2.5],
+                [4.0, 3.0],
+            ],
+        )
+        .unwrap();
+        let mut cursor = Cursor::new(&curve);
+        let us = [
+            0.3, 0.1, 0.5, 0.499, 0.7, 1.0, 0.0, 0.2, 0.9, -0.1, 1.2, 0.65, 0.21,
+        ];
+        for u in us.into_iter().chain([f64::NAN, 0.4, f64::INFINITY, 0.1]) {
+            let bits = |d: [Vec2; 3]| d.map(|v| v.map(f64::to_bits));
+            assert_eq!(bits(cursor.derivs(u)), bits(curve.derivs(u)), "u = {u}");
+            let point = cursor.point(u).map(f64::to_bits);
+            assert_eq!(point, curve.point(u).map(f64::to_bits), "u = {u}");
+            assert_eq!(point, bits(curve.derivs(u))[0], "u = {u}");
+        }
+    }
 
     fn sample_curve(p: usize, knots_clamped: bool) -> BSpline {
         let ctrl: Vec<Vec2> = (0..8)

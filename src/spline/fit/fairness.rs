@@ -4,9 +4,9 @@
 
 use super::note::Defect;
 use crate::geom::{BBox, Vec2, cross, dot, sub};
+use crate::spline::curve::Cursor;
 use crate::spline::curve::{BSpline, Segment};
 use crate::spline::gauss;
-use crate::spline::nearest::Cursor;
 
 /// Between consecutive points, a sound curve stays within this fraction of their distance
 /// from the straight line joining them. (A quarter circle sampled only at its ends bulges
