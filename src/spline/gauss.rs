@@ -31,25 +31,26 @@ pub fn nodes_for_degree(degree: usize) -> usize {
 }
 
 /// ∫_a^b f with the n-point rule.
-pub fn integrate(n: usize, a: f64, b: f64, mut f: impl FnMut(f64) -> f64) -> f64 {
+pub fn integrate(n: usize, a: f64, b: f64, f: impl FnMut(f64) -> f64) -> f64 {
     let (x, w) = rule(n);
-    let half = 0.5 * (b - a);
-    let mid = 0.5 * (a + b);
-    let mut sum = 0.0;
-    for (xi, wi) in x.iter().zip(w) {
-        sum += wi * f(mid + half * xi);
-    }
-    sum * half
+    apply(x, w, a, b, f)
 }
 
 /// integrate with the N-point rule, N a constant so that the loop over the nodes unrolls.
 #[inline(always)]
-fn integrate_n<const N: usize>(a: f64, b: f64, mut f: impl FnMut(f64) -> f64) -> f64 {
+fn integrate_n<const N: usize>(a: f64, b: f64, f: impl FnMut(f64) -> f64) -> f64 {
     let (x, w) = rule(N);
     let (x, w): (&[f64; N], &[f64; N]) = (
         x.try_into().expect("the rule has N nodes"),
         w.try_into().expect("the rule has N weights"),
     );
+    apply(x, w, a, b, f)
+}
+
+/// The rule of nodes x and weights w on [a, b]. Always inlined, so that a rule of known
+/// length keeps it.
+#[inline(always)]
+fn apply(x: &[f64], w: &[f64], a: f64, b: f64, mut f: impl FnMut(f64) -> f64) -> f64 {
     let half = 0.5 * (b - a);
     let mid = 0.5 * (a + b);
     let mut sum = 0.0;
